@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(allgrasp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+# Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
+# contraction into FMA or fast-math reassociation would break them.
+set(ALLGRASP_FP_FLAGS -ffp-contract=off -fno-fast-math -frounding-math)
+set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic)
+
+file(GLOB_RECURSE ALLGRASP_SOURCES CONFIGURE_DEPENDS src/allgrasp/*.cpp)
+list(FILTER ALLGRASP_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
+add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
+target_include_directories(allgrasp_core PUBLIC src)
+target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
+target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_executable(allgrasp src/allgrasp/app/main.cpp)
+target_compile_options(allgrasp PRIVATE ${ALLGRASP_WARNINGS})
+target_link_libraries(allgrasp PRIVATE allgrasp_core CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,23 @@
+include(GoogleTest)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+# One test program per library layer, mirroring src/allgrasp/<layer>.
+function(allgrasp_layer_test layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${layer} ${sources})
+  target_compile_options(test_${layer} PRIVATE ${ALLGRASP_WARNINGS})
+  target_link_libraries(test_${layer} PRIVATE allgrasp_core GTest::gtest_main ${ARGN})
+  target_compile_definitions(test_${layer} PRIVATE
+    ALLGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ALLGRASP_BINARY="$<TARGET_FILE:allgrasp>"
+    ALLGRASP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+endfunction()
+
+allgrasp_layer_test(interval PkgConfig::MPFR)
+allgrasp_layer_test(system)
+allgrasp_layer_test(solver)
+allgrasp_layer_test(app)
