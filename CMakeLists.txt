@@ -19,7 +19,8 @@ find_package(GTest REQUIRED)
 # Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
 # contraction into FMA or fast-math reassociation would break them.
 set(ALLGRASP_FP_FLAGS -ffp-contract=off -fno-fast-math -frounding-math)
-set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
+set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
 
 file(GLOB_RECURSE ALLGRASP_SOURCES CONFIGURE_DEPENDS src/allgrasp/*.cpp)
 list(FILTER ALLGRASP_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")

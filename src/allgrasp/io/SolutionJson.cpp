@@ -1,0 +1,70 @@
+#include "allgrasp/io/SolutionJson.hpp"
+
+#include "allgrasp/interval/DecimalConversion.hpp"
+#include "allgrasp/system/AngleArc.hpp"
+
+namespace allgrasp {
+
+namespace {
+
+// A JSON number that, read back as a double with round-to-nearest, is on the right side.
+nlohmann::json bound(double x, bool lower) {
+  if (std::isinf(x)) return x > 0 ? "oo" : "-oo";
+  const double text_value = std::stod(lower ? format_lower_bound(x) : format_upper_bound(x));
+  // Directed text reads back exactly under directed rounding; under round-to-nearest it may
+  // land one ulp inside, so step outward where it did.
+  if (lower && text_value > x) return std::nextafter(x, -HUGE_VAL);
+  if (!lower && text_value < x) return std::nextafter(x, HUGE_VAL);
+  return x;
+}
+
+nlohmann::json interval_json(const Interval& x) { return {bound(x.lo(), true), bound(x.hi(), false)}; }
+
+nlohmann::json box_json(const PolynomialSystem& system, const Box& box, std::size_t count) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < count && i < box.size(); ++i) out[system.name_of(static_cast<int>(i))] = interval_json(box[i]);
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& result) {
+  const std::size_t count = system.original_count();
+  nlohmann::json out;
+  out["status"] = result.status == SolveStatus::kComplete ? "complete" : "stopped";
+  nlohmann::json names = nlohmann::json::array();
+  for (std::size_t i = 0; i < count; ++i) names.push_back(system.name_of(static_cast<int>(i)));
+  out["variables"] = names;
+  nlohmann::json solutions = nlohmann::json::array();
+  for (const auto& s : result.solutions) {
+    nlohmann::json j;
+    j["box"] = box_json(system, s.box, count);
+    if (!system.angles().empty()) {
+      nlohmann::json angles = nlohmann::json::object();
+      for (const auto& a : system.angles())
+        angles[a.name] = interval_json(angle_enclosure(s.box[a.cosine], s.box[a.sine], a.domain));
+      j["angles"] = angles;
+    }
+    j["certified"] = s.certified;
+    solutions.push_back(j);
+  }
+  out["solutions"] = solutions;
+  if (result.status == SolveStatus::kStopped) {
+    nlohmann::json open = nlohmann::json::array();
+    for (const auto& b : result.open_boxes) open.push_back(box_json(system, b, count));
+    out["open_boxes"] = open;
+  }
+  const auto& st = result.statistics;
+  out["stats"] = {{"boxes_processed", st.boxes_processed},
+                  {"boxes_split", st.boxes_split},
+                  {"lp_solved", st.lp_solved},
+                  {"lp_per_box", st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0},
+                  {"certified", std::count_if(result.solutions.begin(), result.solutions.end(),
+                                              [](const SolutionBox& s) { return s.certified; })},
+                  {"lp_infeasible_uncertified", st.infeasible_uncertified},
+                  {"lp_bounds_dropped", st.bounds_dropped},
+                  {"wall_seconds", st.seconds}};
+  return out;
+}
+
+}  // namespace allgrasp

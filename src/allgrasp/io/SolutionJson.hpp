@@ -1,0 +1,16 @@
+// The JSON result of `allgrasp solve` (design.md section 4).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/system/PolynomialSystem.hpp"
+
+namespace allgrasp {
+
+// {"status", "variables", "solutions": [{"box": {name: [lo, hi]}, "angles": {t: [lo, hi]},
+//  "certified"}], "open_boxes", "stats"}; bounds are written so that they enclose the box
+// (JSON numbers are decimal: lower bounds rounded down, upper bounds up).
+nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& result);
+
+}  // namespace allgrasp

@@ -1,0 +1,143 @@
+#include "allgrasp/solver/Krawczyk.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace allgrasp {
+
+namespace {
+
+Polynomial differentiate(const Polynomial& p, int variable) {
+  Polynomial d;
+  for (const auto& [m, c] : p.terms()) {
+    const int e = m.exponent_of(variable);
+    if (e == 0) continue;
+    std::vector<Monomial::Factor> f;
+    for (const auto& [v, k] : m.factors()) f.emplace_back(v, v == variable ? k - 1 : k);
+    d.add_term(c * Interval(static_cast<double>(e)), Monomial(std::move(f)));
+  }
+  return d;
+}
+
+Box point_box(const std::vector<double>& y) {
+  std::vector<Interval> v;
+  v.reserve(y.size());
+  for (double x : y) v.emplace_back(x);
+  return Box(std::move(v));
+}
+
+}  // namespace
+
+KrawczykOperator::KrawczykOperator(const PolynomialSystem& system) : variables_(system.size()) {
+  for (const auto& c : system.constraints())
+    if (c.relation == Relation::kEqual) equations_.push_back(c.polynomial);
+  applies_ = equations_.size() == variables_ && variables_ > 0;
+  derivative_.resize(equations_.size());
+  for (std::size_t i = 0; i < equations_.size(); ++i)
+    for (int j : equations_[i].variables()) derivative_[i].emplace_back(j, differentiate(equations_[i], j));
+}
+
+std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {
+  std::vector<Interval> f(equations_.size());
+  for (std::size_t i = 0; i < equations_.size(); ++i) f[i] = equations_[i].evaluate(box);
+  return f;
+}
+
+std::vector<std::vector<Interval>> KrawczykOperator::jacobian(const Box& box) const {
+  std::vector<std::vector<Interval>> J(equations_.size(), std::vector<Interval>(variables_, Interval(0.0)));
+  for (std::size_t i = 0; i < equations_.size(); ++i)
+    for (const auto& [j, d] : derivative_[i]) J[i][j] = d.evaluate(box);
+  return J;
+}
+
+KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
+  Result result{box, false};
+  if (!applies_ || box.is_empty() || box.size() < variables_) return result;
+  const std::size_t n = variables_;
+  Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(n)));
+  for (std::size_t j = 0; j < n; ++j)
+    if (!X[j].is_bounded()) return result;
+  const std::vector<double> y = X.midpoint();
+  const auto J = jacobian(X);
+  const auto fy = evaluate(point_box(y));
+  Eigen::MatrixXd M(n, n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) M(i, j) = J[i][j].mid();
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  if (!lu.isInvertible()) return result;
+  const Eigen::MatrixXd C = lu.inverse();
+  if (!C.allFinite()) return result;
+  std::vector<Interval> d(n);
+  for (std::size_t j = 0; j < n; ++j) d[j] = X[j] - Interval(y[j]);
+  bool inside = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    Interval k(y[i]);
+    for (std::size_t l = 0; l < n; ++l)
+      if (C(i, l) != 0) k -= Interval(C(i, l)) * fy[l];
+    for (std::size_t j = 0; j < n; ++j) {
+      // (I - C J)_ij
+      Interval entry(i == j ? 1.0 : 0.0);
+      for (std::size_t l = 0; l < n; ++l)
+        if (C(i, l) != 0 && !(J[l][j].is_point() && J[l][j].lo() == 0)) entry -= Interval(C(i, l)) * J[l][j];
+      k += entry * d[j];
+    }
+    if (!X[i].interior_contains(k)) inside = false;
+    result.image[i] = intersect(X[i], k);
+    if (result.image[i].is_empty()) {
+      result.image.set_empty();
+      return result;
+    }
+  }
+  result.unique = inside;
+  return result;
+}
+
+std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> x, int iterations) const {
+  if (!applies_) return std::nullopt;
+  const std::size_t n = variables_;
+  x.resize(n);
+  double last_step = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < iterations; ++it) {
+    const Box p = point_box(x);
+    const auto f = evaluate(p);
+    const auto J = jacobian(p);
+    Eigen::MatrixXd M(n, n);
+    Eigen::VectorXd r(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      r(i) = f[i].mid();
+      for (std::size_t j = 0; j < n; ++j) M(i, j) = J[i][j].mid();
+    }
+    if (!r.allFinite() || !M.allFinite()) return std::nullopt;
+    const Eigen::VectorXd step = M.fullPivLu().solve(r);
+    if (!step.allFinite()) return std::nullopt;
+    for (std::size_t j = 0; j < n; ++j) x[j] -= step(j);
+    const double size = step.lpNorm<Eigen::Infinity>();
+    if (size <= 1e-15 * (1 + Eigen::Map<Eigen::VectorXd>(x.data(), n).lpNorm<Eigen::Infinity>())) return x;
+    if (it > 3 && size > last_step) return std::nullopt;  // not converging
+    last_step = size;
+  }
+  return x;
+}
+
+std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(const std::vector<double>& point) const {
+  if (!applies_) return std::nullopt;
+  const std::size_t n = variables_;
+  double radius = 1e-12;
+  for (int attempt = 0; attempt < 12; ++attempt, radius *= 8) {
+    std::vector<Interval> v(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r = radius * (1 + std::fabs(point[j]));
+      v[j] = Interval(point[j] - r, point[j] + r);
+    }
+    const Result r = apply(Box(v));
+    if (r.image.is_empty()) return std::nullopt;
+    if (r.unique) {
+      // One more application tightens the enclosure (K is a contraction near the solution).
+      const Result tight = apply(r.image);
+      return Certificate{Box(v), tight.image.is_empty() ? r.image : tight.image};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace allgrasp

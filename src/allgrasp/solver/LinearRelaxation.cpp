@@ -1,0 +1,161 @@
+#include "allgrasp/solver/LinearRelaxation.hpp"
+
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "allgrasp/solver/SafeBound.hpp"
+
+namespace allgrasp {
+
+namespace {
+
+constexpr double kLpInfinity = 1e30;  // CLP's notion of infinity (COIN_DBL_MAX also works)
+
+double lp_bound(double x) {
+  if (x <= -kLpInfinity) return -COIN_DBL_MAX;
+  if (x >= kLpInfinity) return COIN_DBL_MAX;
+  return x;
+}
+
+const Interval kAtMostZero(-std::numeric_limits<double>::infinity(), 0.0);
+const Interval kAtLeastZero(0.0, std::numeric_limits<double>::infinity());
+
+// Cuts are written exactly in interval arithmetic: coefficients that are not doubles (l + u,
+// l u) become intervals, so every cut holds for every point of the surface over the box.
+void add_square_cuts(const SquareDefinition& s, const Box& box, std::vector<LinearRow>& rows) {
+  const Interval x = box[s.base];
+  if (!x.is_bounded() || x.width() == 0) return;
+  const double l = x.lo(), u = x.hi();
+  // Secant: q - (l + u) x + l u <= 0 on [l, u].
+  rows.push_back({{{s.square, Interval(1.0)}, {s.base, -(Interval(l) + Interval(u))}},
+                  Interval(l) * Interval(u), kAtMostZero, -1});
+  // Tangents: q - 2 t x + t^2 >= 0 everywhere.
+  for (double t : {l, u, x.mid()})
+    rows.push_back({{{s.square, Interval(1.0)}, {s.base, Interval(-2.0 * t)}}, sqr(Interval(t)),
+                    kAtLeastZero, -1});
+}
+
+void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<LinearRow>& rows) {
+  const Interval x = box[p.left], y = box[p.right];
+  if (!x.is_bounded() || !y.is_bounded()) return;
+  const double xl = x.lo(), xu = x.hi(), yl = y.lo(), yu = y.hi();
+  auto facet = [&](double xa, double ya, const Interval& side) {
+    // b - xa y - ya x + xa ya  (>= 0 under, <= 0 over)
+    rows.push_back({{{p.product, Interval(1.0)}, {p.right, Interval(-xa)}, {p.left, Interval(-ya)}},
+                    Interval(xa) * Interval(ya), side, -1});
+  };
+  facet(xl, yl, kAtLeastZero);  // (x - xl)(y - yl) >= 0
+  facet(xu, yu, kAtLeastZero);  // (x - xu)(y - yu) >= 0
+  facet(xu, yl, kAtMostZero);   // (x - xu)(y - yl) <= 0
+  facet(xl, yu, kAtMostZero);   // (x - xl)(y - yu) <= 0
+}
+
+}  // namespace
+
+LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& system, Options options)
+    : system_(system), options_(options), lp_(std::make_unique<ClpSimplex>()) {
+  lp_->setLogLevel(0);
+}
+
+LinearRelaxationContractor::~LinearRelaxationContractor() = default;
+
+std::vector<LinearRow> LinearRelaxationContractor::relaxation(const Box& box) const {
+  std::vector<LinearRow> rows = system_.rows;
+  for (const auto& s : system_.squares) add_square_cuts(s, box, rows);
+  for (const auto& p : system_.products) add_product_cuts(p, box, rows);
+  return rows;
+}
+
+void LinearRelaxationContractor::contract(Box& box) {
+  if (box.is_empty()) return;
+  // An unbounded column can make an LP unbounded, and its safe bound is -oo anyway: leave
+  // such boxes to propagation and bisection until every variable is bounded.
+  for (const auto& x : box)
+    if (!x.is_bounded()) return;
+  const std::vector<LinearRow> rows = relaxation(box);
+  const int n = static_cast<int>(box.size());
+  const int m = static_cast<int>(rows.size());
+
+  CoinPackedMatrix matrix(false, 0, 0);
+  matrix.setDimensions(0, n);
+  std::vector<double> row_lo(m), row_hi(m);
+  for (int i = 0; i < m; ++i) {
+    const LinearRow& row = rows[i];
+    std::vector<int> index;
+    std::vector<double> value;
+    for (const auto& [j, a] : row.terms) {
+      index.push_back(j);
+      value.push_back(a.mid());
+    }
+    matrix.appendRow(static_cast<int>(index.size()), index.data(), value.data());
+    const Interval activity = row.allowed - row.constant;
+    row_lo[i] = lp_bound(activity.lo());
+    row_hi[i] = lp_bound(activity.hi());
+  }
+  std::vector<double> col_lo(n), col_hi(n), objective(n, 0.0);
+  for (int j = 0; j < n; ++j) {
+    col_lo[j] = lp_bound(box[j].lo());
+    col_hi[j] = lp_bound(box[j].hi());
+  }
+  lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
+
+  std::vector<double> dense(n, 0.0);
+  const int count = static_cast<int>(system_.original_count);
+  bool first = true;
+  int previous = -1;
+  for (int k = 0; k < count; ++k) {
+    for (int direction : {1, -1}) {
+      if (box[k].width() <= options_.skip_width) break;
+      if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
+      lp_->setObjectiveCoefficient(k, direction);
+      previous = k;
+      if (first)
+        lp_->dual();
+      else
+        lp_->primal(1);
+      first = false;
+      ++statistics_.lp_solved;
+      if (lp_->isProvenPrimalInfeasible()) {
+        double* ray = lp_->infeasibilityRay();
+        bool certified = false;
+        if (ray != nullptr) {
+          std::vector<double> y(ray, ray + m), minus(m);
+          for (int i = 0; i < m; ++i) minus[i] = -y[i];
+          certified = proves_infeasible(rows, y, box) || proves_infeasible(rows, minus, box);
+          delete[] ray;
+        }
+        if (!options_.rigorous || certified) {
+          ++statistics_.infeasible_certified;
+          box.set_empty();
+          return;
+        }
+        ++statistics_.infeasible_uncertified;
+        return;  // no safe information from this LP
+      }
+      if (!lp_->isProvenOptimal()) continue;
+      double bound;
+      if (options_.rigorous) {
+        std::fill(dense.begin(), dense.end(), 0.0);
+        dense[k] = direction;
+        const double* duals = lp_->dualRowSolution();
+        bound = safe_lower_bound(rows, dense, std::vector<double>(duals, duals + m), box);
+      } else {
+        bound = lp_->objectiveValue();
+      }
+      if (!std::isfinite(bound)) {
+        ++statistics_.bounds_dropped;
+        continue;
+      }
+      // direction * x_k >= bound
+      const Interval narrowed =
+          direction > 0 ? Interval(bound, box[k].hi()) : Interval(box[k].lo(), -bound);
+      box[k] = intersect(box[k], narrowed);
+      if (box[k].is_empty()) return;
+    }
+  }
+}
+
+}  // namespace allgrasp

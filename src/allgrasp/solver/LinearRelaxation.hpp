@@ -1,0 +1,56 @@
+// Box shrinking by linear programming (paper section V): the linear rows, the parabola cuts of
+// each q = x^2 (secant above, tangents below) and McCormick's facets of each b = x y, rebuilt
+// for the box; each original variable is minimised and maximised with COIN-OR CLP.
+//
+// Soundness: an LP optimum is used only through SafeBound (Neumaier-Shcherbina) from the LP's
+// duals, and an infeasible LP empties the box only when its ray checks out as a Farkas
+// certificate in interval arithmetic. A bound that cannot be made safe is dropped.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "allgrasp/solver/Contractor.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+
+class ClpSimplex;
+
+namespace allgrasp {
+
+struct LinearRelaxationStatistics {
+  long lp_solved = 0;
+  long infeasible_certified = 0;
+  long infeasible_uncertified = 0;  // CLP said infeasible but no certificate: box kept
+  long bounds_dropped = 0;          // an optimum whose safe bound was unusable
+};
+
+class LinearRelaxationContractor : public Contractor {
+ public:
+  struct Options {
+    // Tests only: take CLP's optimum as the bound, as a naive solver would. Unsound.
+    bool rigorous = true;
+    // Variables narrower than this are not shrunk.
+    double skip_width = 0.0;
+  };
+  explicit LinearRelaxationContractor(const LiftedSystem& system)
+      : LinearRelaxationContractor(system, Options{}) {}
+  LinearRelaxationContractor(const LiftedSystem& system, Options options);
+  ~LinearRelaxationContractor() override;
+  LinearRelaxationContractor(const LinearRelaxationContractor&) = delete;
+  LinearRelaxationContractor& operator=(const LinearRelaxationContractor&) = delete;
+
+  void contract(Box& box) override;
+  const LinearRelaxationStatistics& statistics() const { return statistics_; }
+
+  // The rows of the relaxation over a box: the system's rows and the cuts (exposed for tests).
+  std::vector<LinearRow> relaxation(const Box& box) const;
+
+ private:
+  const LiftedSystem& system_;
+  Options options_;
+  std::unique_ptr<ClpSimplex> lp_;  // one LP per contractor (per worker), warm-started
+  LinearRelaxationStatistics statistics_;
+};
+
+}  // namespace allgrasp

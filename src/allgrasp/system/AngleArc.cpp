@@ -1,0 +1,93 @@
+#include "allgrasp/system/AngleArc.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "allgrasp/interval/Rounding.hpp"
+
+namespace allgrasp {
+
+namespace {
+
+// Below this gap to a full turn the chord cut removes nothing worth having, and its
+// derivation (the arc's lowest point lies at an end) needs the gap to dominate rounding.
+constexpr double kFullTurnMargin = 1e-6;
+
+}  // namespace
+
+void add_arc_limits(PolynomialSystem& system, int cosine, int sine, const Interval& domain,
+                    int line) {
+  auto& vars = system.variables();
+  vars[cosine].domain = intersect(vars[cosine].domain, cos(domain));
+  vars[sine].domain = intersect(vars[sine].domain, sin(domain));
+  const double turn_gap = (Interval::two_pi() - Interval(domain.width())).lo();
+  if (!domain.is_bounded() || turn_gap < kFullTurnMargin) return;
+  // Normal n along the bisector; on the arc n.(c, s) = |n| cos(t - mid) is smallest at an end.
+  const double middle = domain.mid();
+  const double nc = std::cos(middle), ns = std::sin(middle);
+  auto projection = [&](double end) {
+    const Interval t(end);
+    return Interval(nc) * cos(t) + Interval(ns) * sin(t);
+  };
+  const double offset = std::min(projection(domain.lo()).lo(), projection(domain.hi()).lo());
+  Polynomial half_plane = Polynomial::term(Interval(nc), Monomial::variable(cosine)) +
+                          Polynomial::term(Interval(ns), Monomial::variable(sine)) -
+                          Polynomial(Interval(offset));
+  system.add_constraint({std::move(half_plane), Relation::kGreaterEqual, line});
+}
+
+AngleVariable add_angle(PolynomialSystem& system, const std::string& name, const Interval& domain,
+                        const std::string& cosine_name, const std::string& sine_name, int line) {
+  AngleVariable angle;
+  angle.name = name;
+  angle.domain = domain;
+  angle.cosine = system.add_variable({cosine_name, Interval(-1.0, 1.0), VariableRole::kOriginal});
+  angle.sine = system.add_variable({sine_name, Interval(-1.0, 1.0), VariableRole::kOriginal});
+  Polynomial circle = Polynomial::term(Interval(1.0), Monomial::variable(angle.cosine, 2)) +
+                      Polynomial::term(Interval(1.0), Monomial::variable(angle.sine, 2)) -
+                      Polynomial(Interval(1.0));
+  system.add_constraint({std::move(circle), Relation::kEqual, line});
+  add_arc_limits(system, angle.cosine, angle.sine, domain, line);
+  system.add_angle(angle);
+  return angle;
+}
+
+Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Interval& domain) {
+  if (cosine.is_empty() || sine.is_empty()) return Interval::empty();
+  if (cosine.contains(0.0) && sine.contains(0.0)) return domain;
+  // The box misses the origin, so its corners subtend less than half a turn around the
+  // angle of its centre; unwrap them around it.
+  const double centre = std::atan2(sine.mid(), cosine.mid());
+  const std::array<double, 4> corners = {
+      std::atan2(sine.lo(), cosine.lo()), std::atan2(sine.lo(), cosine.hi()),
+      std::atan2(sine.hi(), cosine.lo()), std::atan2(sine.hi(), cosine.hi())};
+  const double pi = M_PI;
+  double lo = centre, hi = centre;
+  for (double a : corners) {
+    while (a - centre > pi) a -= 2 * pi;
+    while (centre - a > pi) a += 2 * pi;
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  // Edges of the box reach further than corners only where they cross an axis, and the
+  // extreme angle over a box missing the origin is always at a corner; widen for rounding.
+  Interval angle(lo - 4e-16 * (1 + std::fabs(lo)), hi + 4e-16 * (1 + std::fabs(hi)));
+  if (!domain.is_bounded()) return angle;
+  // Where the box's angles meet the domain in several branches (the box straddles the
+  // domain's ends, e.g. near 0 for a domain [0, 2 pi]), every branch holds true angles: return
+  // the hull of the first and last branch that meet the domain.
+  if (domain.width() > 1e6) return domain;  // many turns: k below stays exact and small
+  const double turn = 2 * pi;
+  auto branch = [&](double k) { return intersect(angle + Interval(k) * Interval::two_pi(), domain); };
+  double first = std::floor((domain.lo() - angle.hi()) / turn) - 1;
+  double last = std::ceil((domain.hi() - angle.lo()) / turn) + 1;
+  while (first <= last && branch(first).is_empty()) ++first;
+  while (last >= first && branch(last).is_empty()) --last;
+  if (first <= last) return hull(branch(first), branch(last));
+  // No branch meets the domain: the nearest one.
+  const double k = std::round((domain.mid() - angle.mid()) / turn);
+  return angle + Interval(k) * Interval::two_pi();
+}
+
+}  // namespace allgrasp

@@ -1,0 +1,29 @@
+// Angles through cosine and sine variables, with exact joint limits (design.md section 2).
+//
+// An angle t in [a, b] becomes c = cos t, s = sin t with c^2 + s^2 = 1. Bounds on c and s alone
+// admit angles outside [a, b] once the range is wide; the half-plane cut by the chord from
+// (cos a, sin a) to (cos b, sin b), on the side of the arc, makes the set exact for any width.
+#pragma once
+
+#include <string>
+
+#include "allgrasp/interval/Interval.hpp"
+#include "allgrasp/system/PolynomialSystem.hpp"
+
+namespace allgrasp {
+
+// Adds the bounds of c and s and the chord half-plane for t in `domain` (no circle equation).
+// The half-plane is computed with outward rounding so that it contains the whole arc.
+void add_arc_limits(PolynomialSystem& system, int cosine, int sine, const Interval& domain,
+                    int line = 0);
+
+// Adds variables c, s (named `cosine_name`, `sine_name`), c^2 + s^2 = 1 and the arc limits;
+// records the angle so that results can report t = atan2(s, c).
+AngleVariable add_angle(PolynomialSystem& system, const std::string& name, const Interval& domain,
+                        const std::string& cosine_name, const std::string& sine_name, int line = 0);
+
+// An enclosure of { atan2(s, c) + 2k pi : (c, s) in the box } placed in the branch that meets
+// `domain` (the angle's range). The whole domain when the box holds the origin.
+Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Interval& domain);
+
+}  // namespace allgrasp

@@ -1,0 +1,31 @@
+// Reads the polynomial subset of Minibex (design.md section 4) into a PolynomialSystem.
+//
+// Supported: sections Constants, Variables, Constraints and end (keywords in either case);
+// constants `name = expr;` or `name in expr;` or `name in [a, b];`; variables with domains,
+// vectors `x[3]` and arrays `x[2][3]` (components x[i] from 0 or x(i) from 1); constraints
+// `lhs = rhs`, `<=`, `>=` over + - * / ^ with integer exponents, parentheses, sqr(e), pi and
+// interval constants [a, b]. Angles: cos(t) and sin(t) of a variable t are replaced by new
+// variables c, s with c^2 + s^2 = 1 and t's domain turned into the exact arc; cos and sin of a
+// constant are constants. Anything else (sin of an expression, exp, loops, functions) is
+// refused with an InputError naming the file, the line and the construct.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "allgrasp/system/PolynomialSystem.hpp"
+
+namespace allgrasp {
+
+struct MinibexOptions {
+  // Refuse an expression whose expansion exceeds this many terms.
+  std::size_t max_terms = 1'000'000;
+  // Refuse exponents above this.
+  int max_exponent = 10'000;
+};
+
+PolynomialSystem read_minibex(std::string_view text, const std::string& file = "<input>",
+                              const MinibexOptions& options = {});
+PolynomialSystem read_minibex_file(const std::string& path, const MinibexOptions& options = {});
+
+}  // namespace allgrasp
