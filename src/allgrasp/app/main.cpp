@@ -55,13 +55,15 @@ std::string solution_table(const PolynomialSystem& system, const SolveResult& re
     };
     if (system.angles().empty())
       for (std::size_t i = 0; i < count; ++i) add(s.box[i]);
-    for (const auto& a : system.angles()) add(angle_enclosure(s.box[a.cosine], s.box[a.sine], a.domain));
+    for (const auto& a : system.angles())
+      add(angle_enclosure(s.box[a.cosine], s.box[a.sine], a.domain));
     out += "\n";
   }
   return out;
 }
 
-int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path, bool table) {
+int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path,
+              bool table) {
   const PolynomialSystem system = read_minibex_file(file);
   if (system.constraints().empty()) throw InputError(file, "the system has no constraints");
   const NormalForm form = to_normal_form(system);
@@ -70,8 +72,8 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal)
     options.progress = [](const SolverStatistics& s) {
-      std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed, s.open_boxes,
-                   s.solutions, s.seconds);
+      std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
+                   s.open_boxes, s.solutions, s.seconds);
     };
   const SolveResult result = solve(lifted, options);
   const auto json = solution_json(form.system, result);
@@ -83,33 +85,50 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   }
   const auto& st = result.statistics;
   std::fprintf(stderr, "%s%s: %s, %zu solutions (%ld certified), %ld boxes, %ld LPs, %.3f s\n",
-               terminal ? "\r" : "", file.c_str(), result.status == SolveStatus::kComplete ? "complete" : "stopped",
-               result.solutions.size(), json["stats"]["certified"].get<long>(), st.boxes_processed, st.lp_solved,
-               st.seconds);
+               terminal ? "\r" : "", file.c_str(),
+               result.status == SolveStatus::kComplete ? "complete" : "stopped",
+               result.solutions.size(), json["stats"]["certified"].get<long>(), st.boxes_processed,
+               st.lp_solved, st.seconds);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"allgrasp: every configuration of a robot hand for a precision grasp, and a complete "
-               "solver for polynomial systems"};
+  CLI::App app{
+      "allgrasp: every configuration of a robot hand for a precision grasp, and a complete "
+      "solver for polynomial systems"};
   app.require_subcommand(1);
 
   SolverOptions options;
   std::string file, json_path;
   int threads = 1;
   bool table = false;
-  auto* solve_cmd = app.add_subcommand("solve", "find every real solution of a Minibex system in its domain");
+  auto* solve_cmd =
+      app.add_subcommand("solve", "find every real solution of a Minibex system in its domain");
   solve_cmd->add_option("system", file, "the system (.mbx / .bch, Minibex)")->required();
-  solve_cmd->add_option("--sigma", options.sigma, "width of solution boxes")->capture_default_str()->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--sigma", options.sigma, "width of solution boxes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  solve_cmd
+      ->add_option("--min-reduction", options.min_reduction,
+                   "shrink again while a pass narrows a variable by this fraction")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--json", json_path, "write the result here instead of standard output");
-  solve_cmd->add_option("--max-boxes", options.max_boxes, "stop after this many boxes (0: no limit)")->check(CLI::NonNegativeNumber);
-  solve_cmd->add_option("--time-limit", options.time_limit, "stop after this many seconds (0: no limit)")->check(CLI::NonNegativeNumber);
-  solve_cmd->add_flag("--table", table, "print a table of the solutions (angles in radians) instead of JSON");
-  solve_cmd->add_option("--threads", threads, "worker threads (this version runs one)")->check(CLI::PositiveNumber);
+  solve_cmd
+      ->add_option("--max-boxes", options.max_boxes, "stop after this many boxes (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  solve_cmd
+      ->add_option("--time-limit", options.time_limit, "stop after this many seconds (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  solve_cmd->add_flag("--table", table,
+                      "print a table of the solutions (angles in radians) instead of JSON");
+  solve_cmd->add_option("--threads", threads, "worker threads (this version runs one)")
+      ->check(CLI::PositiveNumber);
 
-  auto* normal_cmd = app.add_subcommand("normal-form", "print a Minibex system in the solver's normal form");
+  auto* normal_cmd =
+      app.add_subcommand("normal-form", "print a Minibex system in the solver's normal form");
   std::string normal_file;
   normal_cmd->add_option("system", normal_file, "the system (Minibex)")->required();
 
@@ -120,7 +139,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) {
-      if (threads > 1) std::fprintf(stderr, "allgrasp: note: --threads %d: this version runs on one thread\n", threads);
+      if (threads > 1)
+        std::fprintf(stderr, "allgrasp: note: --threads %d: this version runs on one thread\n",
+                     threads);
       return run_solve(file, options, json_path, table);
     }
     if (*normal_cmd) {

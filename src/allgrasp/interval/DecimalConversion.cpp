@@ -66,10 +66,10 @@ std::string format_shortest(double x, int print_mode, int read_mode) {
     const bool negative = text[0] == '-';
     const std::string magnitude = negative ? text.substr(1) : text;
     // A negative bound reads as -(magnitude) with the opposite rounding of the magnitude.
-    const int magnitude_mode =
-        negative ? (read_mode == FE_DOWNWARD ? FE_UPWARD
-                                             : read_mode == FE_UPWARD ? FE_DOWNWARD : read_mode)
-                 : read_mode;
+    const int magnitude_mode = negative ? (read_mode == FE_DOWNWARD ? FE_UPWARD
+                                           : read_mode == FE_UPWARD ? FE_DOWNWARD
+                                                                    : read_mode)
+                                        : read_mode;
     const auto back = parse_rounded(magnitude, magnitude_mode);
     if (back && (negative ? -*back : *back) == x) return text;
   }
@@ -92,5 +92,31 @@ std::optional<Interval> parse_decimal(std::string_view text) {
 std::string format_lower_bound(double x) { return format_shortest(x, FE_UPWARD, FE_DOWNWARD); }
 std::string format_upper_bound(double x) { return format_shortest(x, FE_DOWNWARD, FE_UPWARD); }
 std::string format_double(double x) { return format_shortest(x, FE_TONEAREST, FE_TONEAREST); }
+
+std::string format_exact(double x) {
+  if (std::isinf(x)) return x > 0 ? "oo" : "-oo";
+  // glibc prints the exact binary value when asked for enough digits; trim the zeros.
+  char buffer[1100];
+  std::snprintf(buffer, sizeof buffer, "%.766e", x);
+  std::string text(buffer);
+  const std::size_t e = text.find('e');
+  std::string mantissa = text.substr(0, e), exponent = text.substr(e);
+  while (!mantissa.empty() && mantissa.back() == '0') mantissa.pop_back();
+  if (!mantissa.empty() && mantissa.back() == '.') mantissa.pop_back();
+  return mantissa + exponent;
+}
+
+std::pair<std::string, std::string> format_bounds(const Interval& x) {
+  std::string lo = format_lower_bound(x.lo()), hi = format_upper_bound(x.hi());
+  if (lo == hi) return {lo, hi};
+  // Shortest texts sit inside the neighbouring ulps; for a point or two adjacent doubles they
+  // may cross. Exact expansions never do.
+  if (x.is_point() || std::strtod(lo.c_str(), nullptr) > std::strtod(hi.c_str(), nullptr) ||
+      rounding::next_up(x.lo()) >= x.hi()) {
+    if (std::isfinite(x.lo())) lo = format_exact(x.lo());
+    if (std::isfinite(x.hi())) hi = format_exact(x.hi());
+  }
+  return {lo, hi};
+}
 
 }  // namespace allgrasp

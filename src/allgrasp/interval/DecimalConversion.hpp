@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "allgrasp/interval/Interval.hpp"
 
@@ -18,6 +19,14 @@ std::optional<Interval> parse_decimal(std::string_view text);
 // (for an upper bound), so that parse_decimal of the text returns x on that side.
 std::string format_lower_bound(double x);
 std::string format_upper_bound(double x);
+// The exact decimal value of a finite double (up to 767 significant digits), "oo"/"-oo" for
+// infinities.
+std::string format_exact(double x);
+// Text for the bounds of x, lower first, such that parse_decimal gives back x's bounds on
+// their sides and the lower text is never above the upper one as a decimal (so that any
+// reader, IBEX included, sees a non-empty interval). Shortest decimals where that allows,
+// exact expansions otherwise. Both texts are equal when one decimal encloses x exactly.
+std::pair<std::string, std::string> format_bounds(const Interval& x);
 // Shortest decimal that reads back to x under round-to-nearest (for display).
 std::string format_double(double x);
 

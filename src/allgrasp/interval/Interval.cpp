@@ -129,8 +129,12 @@ namespace {
 // approaching 0 from y's side.
 Interval divide_one_signed(const Interval& x, const Interval& y) {
   const double a = x.lo(), b = x.hi(), c = y.lo(), d = y.hi();
-  auto dn = [](double p, double q) { return q == 0 ? (p == 0 ? 0.0 : (p > 0) == std::signbit(q) ? -kInf : kInf) : div_down(p, q); };
-  auto up = [](double p, double q) { return q == 0 ? (p == 0 ? 0.0 : (p > 0) == std::signbit(q) ? -kInf : kInf) : div_up(p, q); };
+  auto dn = [](double p, double q) {
+    return q == 0 ? (p == 0 ? 0.0 : (p > 0) == std::signbit(q) ? -kInf : kInf) : div_down(p, q);
+  };
+  auto up = [](double p, double q) {
+    return q == 0 ? (p == 0 ? 0.0 : (p > 0) == std::signbit(q) ? -kInf : kInf) : div_up(p, q);
+  };
   if (c >= 0) {  // y positive; a zero lower bound is +0 approached from above
     const double c_pos = c == 0 ? 0.0 : c;
     if (a >= 0) return Interval(dn(a, d), up(b, c_pos));
@@ -151,7 +155,8 @@ Interval operator/(const Interval& x, const Interval& y) {
   if (y.lo_ == 0 && y.hi_ == 0) return Interval::empty();
   if (y.lo_ < 0 && y.hi_ > 0) {
     if (x.contains(0.0)) return Interval::entire();
-    return hull(divide_one_signed(x, Interval(y.lo_, 0.0)), divide_one_signed(x, Interval(0.0, y.hi_)));
+    return hull(divide_one_signed(x, Interval(y.lo_, 0.0)),
+                divide_one_signed(x, Interval(0.0, y.hi_)));
   }
   if (x.lo_ == 0 && x.hi_ == 0) return Interval(0.0);
   return divide_one_signed(x, y);
@@ -237,24 +242,41 @@ Interval sqr_inverse(const Interval& y, const Interval& x) {
   return hull(intersect(x, root), intersect(x, -root));
 }
 
+namespace {
+
+// A bound on the real n-th root of v >= 0 (n >= 3): a double r with r^n >= v (upward) or
+// r^n <= v, which the enclosure pow(Interval(r), n) proves, as close to the root as that proof
+// allows. (Comparing the power's lower bound with v when lowering r, or its upper bound when
+// raising r, would stop at candidates whose exact power is still on the wrong side of v.)
+double root_bound(double v, int n, bool upward) {
+  if (v == 0 || std::isinf(v)) return v;
+  if (v < 0x1p-960) {
+    // Point powers are only accurate to 2^-1074 down there, too coarse to pin the root: scale v
+    // by 2^(n k) into the normal range and the root back by 2^-k, both exactly.
+    if (n > 1000) return upward ? 1.0 : 0.0;  // v < 1, so its root lies in [0, 1]
+    const int k = (200 + n - 1) / n;
+    return std::ldexp(root_bound(std::ldexp(v, n * k), n, upward), -k);
+  }
+  auto holds = [&](double r) {
+    const Interval p = pow(Interval(r), n);
+    return upward ? p.lo() >= v : p.hi() <= v;
+  };
+  auto outward = [&](double r) { return upward ? next_up(r) : next_down(r); };
+  auto inward = [&](double r) { return upward ? next_down(r) : next_up(r); };
+  double r = std::pow(v, 1.0 / n);
+  while (!holds(r)) r = outward(r);
+  while (holds(inward(r))) r = inward(r);
+  return r;
+}
+
+}  // namespace
+
 Interval pow_inverse(const Interval& y, const Interval& x, int n) {
   if (n == 1) return intersect(x, y);
   if (n == 2) return sqr_inverse(y, x);
-  // n-th root of the bounds, then widened until the power of the candidate bounds encloses
-  // y's side, so the enclosure never loses a member.
-  auto root = [n](double v) { return std::pow(v, 1.0 / n); };
-  auto root_down = [&](double v) {  // v >= 0: largest r with r^n <= v, approximately, lowered
-    if (v == 0 || std::isinf(v)) return v;
-    double r = root(v);
-    while (pow(Interval(r), n).lo() > v) r = next_down(r);
-    return r;
-  };
-  auto root_up = [&](double v) {
-    if (v == 0 || std::isinf(v)) return v;
-    double r = root(v);
-    while (pow(Interval(r), n).hi() < v) r = next_up(r);
-    return r;
-  };
+  // Roots of y's bounds, each rounded outward so that the enclosure never loses a member.
+  auto root_down = [n](double v) { return root_bound(v, n, false); };
+  auto root_up = [n](double v) { return root_bound(v, n, true); };
   if (y.is_empty()) return y;
   if (n % 2 == 0) {
     if (y.hi() < 0) return Interval::empty();

@@ -18,11 +18,14 @@ nlohmann::json bound(double x, bool lower) {
   return x;
 }
 
-nlohmann::json interval_json(const Interval& x) { return {bound(x.lo(), true), bound(x.hi(), false)}; }
+nlohmann::json interval_json(const Interval& x) {
+  return {bound(x.lo(), true), bound(x.hi(), false)};
+}
 
 nlohmann::json box_json(const PolynomialSystem& system, const Box& box, std::size_t count) {
   nlohmann::json out = nlohmann::json::object();
-  for (std::size_t i = 0; i < count && i < box.size(); ++i) out[system.name_of(static_cast<int>(i))] = interval_json(box[i]);
+  for (std::size_t i = 0; i < count && i < box.size(); ++i)
+    out[system.name_of(static_cast<int>(i))] = interval_json(box[i]);
   return out;
 }
 
@@ -55,15 +58,16 @@ nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& 
     out["open_boxes"] = open;
   }
   const auto& st = result.statistics;
-  out["stats"] = {{"boxes_processed", st.boxes_processed},
-                  {"boxes_split", st.boxes_split},
-                  {"lp_solved", st.lp_solved},
-                  {"lp_per_box", st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0},
-                  {"certified", std::count_if(result.solutions.begin(), result.solutions.end(),
-                                              [](const SolutionBox& s) { return s.certified; })},
-                  {"lp_infeasible_uncertified", st.infeasible_uncertified},
-                  {"lp_bounds_dropped", st.bounds_dropped},
-                  {"wall_seconds", st.seconds}};
+  out["stats"] = {
+      {"boxes_processed", st.boxes_processed},
+      {"boxes_split", st.boxes_split},
+      {"lp_solved", st.lp_solved},
+      {"lp_per_box", st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0},
+      {"certified", std::count_if(result.solutions.begin(), result.solutions.end(),
+                                  [](const SolutionBox& s) { return s.certified; })},
+      {"lp_infeasible_uncertified", st.infeasible_uncertified},
+      {"lp_bounds_dropped", st.bounds_dropped},
+      {"wall_seconds", st.seconds}};
   return out;
 }
 

@@ -18,7 +18,8 @@ namespace {
 // deciding to try Newton (never for the solution width sigma, which is absolute).
 double relative_width(const Box& box, std::size_t count) {
   double w = 0;
-  for (std::size_t i = 0; i < count; ++i) w = std::max(w, box[i].width() / (1 + box[i].magnitude()));
+  for (std::size_t i = 0; i < count; ++i)
+    w = std::max(w, box[i].width() / (1 + box[i].magnitude()));
   return w;
 }
 
@@ -48,7 +49,9 @@ class Search {
                          "unbounded domain " + initial[i].to_string() +
                              " that the constraints do not bound; give it a finite domain");
     std::vector<Box> stack{initial};
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     while (!stack.empty()) {
       if ((options_.max_boxes > 0 && statistics_.boxes_processed >= options_.max_boxes) ||
           (options_.time_limit > 0 && elapsed() > options_.time_limit)) {
@@ -89,8 +92,9 @@ class Search {
 
   bool inside_certified(const Box& box) const {
     const Box form = head(box, system_.form_count);
-    return std::any_of(certificates_.begin(), certificates_.end(),
-                       [&](const KrawczykOperator::Certificate& c) { return c.region.contains(form); });
+    return std::any_of(
+        certificates_.begin(), certificates_.end(),
+        [&](const KrawczykOperator::Certificate& c) { return c.region.contains(form); });
   }
 
   void shrink(Box& box) {
@@ -112,8 +116,18 @@ class Search {
         system_.complete(box);
         if (box.is_empty()) return;
       }
+      if (certifiable(box)) {
+        try_certify(box);
+        if (inside_certified(box)) return;
+      }
       if (relative_reduction(before, box, system_.original_count) < options_.min_reduction) return;
     }
+  }
+
+  // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
+  bool certifiable(const Box& box) const {
+    return options_.certify && krawczyk_.applies() &&
+           relative_width(box, system_.form_count) < certify_width_;
   }
 
   // A solution of the equations proven unique in its region; recorded if it also satisfies
@@ -121,25 +135,28 @@ class Search {
   void try_certify(const Box& box) {
     const auto point = krawczyk_.newton(head(box, system_.form_count).midpoint());
     if (!point) return;
-    const auto certificate = krawczyk_.certify_near(*point);
+    const auto certificate = krawczyk_.certify_around(head(box, system_.form_count), *point);
     if (!certificate) return;
     const Box& e = certificate->enclosure;
     if (!domain_.contains(e)) return;
     for (const auto& c : system_.form.system.constraints())
-      if (c.relation != Relation::kEqual && !c.allowed_values().contains(c.polynomial.evaluate(e))) return;
+      if (c.relation != Relation::kEqual && !c.allowed_values().contains(c.polynomial.evaluate(e)))
+        return;
     for (const auto& other : certificates_)
-      if (other.region.contains(e) || certificate->region.contains(other.enclosure)) return;  // known
+      if (other.region.contains(e) || certificate->region.contains(other.enclosure))
+        return;  // known
     certificates_.push_back(*certificate);
   }
 
   void process(Box& box, std::vector<Box>& stack) {
     if (inside_certified(box)) return;
-    shrink(box);
-    if (box.is_empty() || inside_certified(box)) return;
-    if (options_.certify && krawczyk_.applies() && relative_width(box, system_.form_count) < 0.05) {
+    // A small box may be certifiable as it is, which saves its LPs.
+    if (certifiable(box)) {
       try_certify(box);
       if (inside_certified(box)) return;
     }
+    shrink(box);
+    if (box.is_empty() || inside_certified(box)) return;
     if (box.max_width(system_.original_count) < options_.sigma) {
       uncertified_.push_back(head(box, system_.form_count));
       return;
@@ -161,7 +178,8 @@ class Search {
     };
     for (std::size_t i = 0; i < boxes.size(); ++i)
       for (std::size_t j = i + 1; j < boxes.size(); ++j)
-        if (boxes[i].intersects(boxes[j])) parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
+        if (boxes[i].intersects(boxes[j]))
+          parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
     std::vector<Box> merged;
     std::vector<int> slot(boxes.size(), -1);
     for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -182,6 +200,8 @@ class Search {
   LinearRelaxationContractor relaxation_;
   KrawczykOperator krawczyk_;
   Box domain_;
+  // Relative width below which Newton and Krawczyk are tried.
+  static constexpr double certify_width_ = 0.05;
   std::vector<KrawczykOperator::Certificate> certificates_;
   std::vector<Box> uncertified_;
   SolverStatistics statistics_;

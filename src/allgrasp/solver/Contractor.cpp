@@ -11,8 +11,10 @@ double relative_reduction(const Box& before, const Box& after, std::size_t count
   count = std::min(count, before.size());
   for (std::size_t i = 0; i < count; ++i) {
     const double w0 = before[i].width(), w1 = after[i].width();
-    if (w0 > 0 && std::isfinite(w0)) reduction = std::max(reduction, 1.0 - w1 / w0);
-    else if (!std::isfinite(w0) && std::isfinite(w1)) reduction = 1.0;
+    if (w0 > 0 && std::isfinite(w0))
+      reduction = std::max(reduction, 1.0 - w1 / w0);
+    else if (!std::isfinite(w0) && std::isfinite(w1))
+      reduction = 1.0;
   }
   return reduction;
 }

@@ -34,7 +34,8 @@ KrawczykOperator::KrawczykOperator(const PolynomialSystem& system) : variables_(
   applies_ = equations_.size() == variables_ && variables_ > 0;
   derivative_.resize(equations_.size());
   for (std::size_t i = 0; i < equations_.size(); ++i)
-    for (int j : equations_[i].variables()) derivative_[i].emplace_back(j, differentiate(equations_[i], j));
+    for (int j : equations_[i].variables())
+      derivative_[i].emplace_back(j, differentiate(equations_[i], j));
 }
 
 std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {
@@ -44,7 +45,8 @@ std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {
 }
 
 std::vector<std::vector<Interval>> KrawczykOperator::jacobian(const Box& box) const {
-  std::vector<std::vector<Interval>> J(equations_.size(), std::vector<Interval>(variables_, Interval(0.0)));
+  std::vector<std::vector<Interval>> J(equations_.size(),
+                                       std::vector<Interval>(variables_, Interval(0.0)));
   for (std::size_t i = 0; i < equations_.size(); ++i)
     for (const auto& [j, d] : derivative_[i]) J[i][j] = d.evaluate(box);
   return J;
@@ -78,7 +80,8 @@ KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
       // (I - C J)_ij
       Interval entry(i == j ? 1.0 : 0.0);
       for (std::size_t l = 0; l < n; ++l)
-        if (C(i, l) != 0 && !(J[l][j].is_point() && J[l][j].lo() == 0)) entry -= Interval(C(i, l)) * J[l][j];
+        if (C(i, l) != 0 && !(J[l][j].is_point() && J[l][j].lo() == 0))
+          entry -= Interval(C(i, l)) * J[l][j];
       k += entry * d[j];
     }
     if (!X[i].interior_contains(k)) inside = false;
@@ -92,7 +95,8 @@ KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
   return result;
 }
 
-std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> x, int iterations) const {
+std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> x,
+                                                            int iterations) const {
   if (!applies_) return std::nullopt;
   const std::size_t n = variables_;
   x.resize(n);
@@ -112,14 +116,16 @@ std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> 
     if (!step.allFinite()) return std::nullopt;
     for (std::size_t j = 0; j < n; ++j) x[j] -= step(j);
     const double size = step.lpNorm<Eigen::Infinity>();
-    if (size <= 1e-15 * (1 + Eigen::Map<Eigen::VectorXd>(x.data(), n).lpNorm<Eigen::Infinity>())) return x;
+    if (size <= 1e-15 * (1 + Eigen::Map<Eigen::VectorXd>(x.data(), n).lpNorm<Eigen::Infinity>()))
+      return x;
     if (it > 3 && size > last_step) return std::nullopt;  // not converging
     last_step = size;
   }
   return x;
 }
 
-std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(const std::vector<double>& point) const {
+std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(
+    const std::vector<double>& point) const {
   if (!applies_) return std::nullopt;
   const std::size_t n = variables_;
   double radius = 1e-12;
@@ -130,7 +136,7 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(cons
       v[j] = Interval(point[j] - r, point[j] + r);
     }
     const Result r = apply(Box(v));
-    if (r.image.is_empty()) return std::nullopt;
+    if (r.image.is_empty()) continue;  // no solution this close to the point: look wider
     if (r.unique) {
       // One more application tightens the enclosure (K is a contraction near the solution).
       const Result tight = apply(r.image);
@@ -138,6 +144,24 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(cons
     }
   }
   return std::nullopt;
+}
+
+std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_around(
+    const Box& box, const std::vector<double>& point) const {
+  if (!applies_) return std::nullopt;
+  const std::size_t n = variables_;
+  std::vector<Interval> v(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Interval h = hull(box[j], Interval(point[j]));
+    const double grow = 0.05 * h.width() + 1e-12 * (1 + std::fabs(point[j]));
+    v[j] = Interval(h.lo() - grow, h.hi() + grow);
+  }
+  const Result r = apply(Box(v));
+  if (r.unique) {
+    const Result tight = apply(r.image);
+    return Certificate{Box(v), tight.image.is_empty() ? r.image : tight.image};
+  }
+  return certify_near(point);
 }
 
 }  // namespace allgrasp

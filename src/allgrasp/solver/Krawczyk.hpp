@@ -38,6 +38,9 @@ class KrawczykOperator {
   };
   // Certification by epsilon-inflation around an approximate solution (Rump 1983).
   std::optional<Certificate> certify_near(const std::vector<double>& point) const;
+  // The same with the region grown to hold `box` too (then every solution in `box` is the
+  // certified one); falls back to certify_near when the larger region cannot be proven.
+  std::optional<Certificate> certify_around(const Box& box, const std::vector<double>& point) const;
 
  private:
   std::vector<Interval> evaluate(const Box& box) const;

@@ -26,15 +26,15 @@ struct SquareDefinition {
 };
 
 struct ProductDefinition {
-  int product;  // b
+  int product;      // b
   int left, right;  // x, y (left < right)
 };
 
 struct LiftedSystem {
-  NormalForm form;              // the normal form the rows come from
-  std::size_t original_count;   // original variables first (solution width is judged on them)
-  std::size_t form_count;       // variables of the normal form (original + auxiliary)
-  std::size_t size;             // all variables, with the q and b ones
+  NormalForm form;             // the normal form the rows come from
+  std::size_t original_count;  // original variables first (solution width is judged on them)
+  std::size_t form_count;      // variables of the normal form (original + auxiliary)
+  std::size_t size;            // all variables, with the q and b ones
   std::vector<LinearRow> rows;
   std::vector<SquareDefinition> squares;
   std::vector<ProductDefinition> products;

@@ -31,11 +31,15 @@ void add_square_cuts(const SquareDefinition& s, const Box& box, std::vector<Line
   const double l = x.lo(), u = x.hi();
   // Secant: q - (l + u) x + l u <= 0 on [l, u].
   rows.push_back({{{s.square, Interval(1.0)}, {s.base, -(Interval(l) + Interval(u))}},
-                  Interval(l) * Interval(u), kAtMostZero, -1});
+                  Interval(l) * Interval(u),
+                  kAtMostZero,
+                  -1});
   // Tangents: q - 2 t x + t^2 >= 0 everywhere.
   for (double t : {l, u, x.mid()})
-    rows.push_back({{{s.square, Interval(1.0)}, {s.base, Interval(-2.0 * t)}}, sqr(Interval(t)),
-                    kAtLeastZero, -1});
+    rows.push_back({{{s.square, Interval(1.0)}, {s.base, Interval(-2.0 * t)}},
+                    sqr(Interval(t)),
+                    kAtLeastZero,
+                    -1});
 }
 
 void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<LinearRow>& rows) {
@@ -45,7 +49,9 @@ void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<Li
   auto facet = [&](double xa, double ya, const Interval& side) {
     // b - xa y - ya x + xa ya  (>= 0 under, <= 0 over)
     rows.push_back({{{p.product, Interval(1.0)}, {p.right, Interval(-xa)}, {p.left, Interval(-ya)}},
-                    Interval(xa) * Interval(ya), side, -1});
+                    Interval(xa) * Interval(ya),
+                    side,
+                    -1});
   };
   facet(xl, yl, kAtLeastZero);  // (x - xl)(y - yl) >= 0
   facet(xu, yu, kAtLeastZero);  // (x - xu)(y - yu) >= 0
@@ -100,15 +106,28 @@ void LinearRelaxationContractor::contract(Box& box) {
     col_lo[j] = lp_bound(box[j].lo());
     col_hi[j] = lp_bound(box[j].hi());
   }
-  lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
+  lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(),
+                   row_hi.data());
 
   std::vector<double> dense(n, 0.0);
   const int count = static_cast<int>(system_.original_count);
   bool first = true;
   int previous = -1;
+  // A variable that an LP solution already puts at its lower (upper) bound cannot be raised
+  // (lowered) by minimising (maximising) it: skip that LP.
+  std::vector<char> at_lower(count, 0), at_upper(count, 0);
+  auto mark_bounds = [&] {
+    const double* x = lp_->primalColumnSolution();
+    for (int j = 0; j < count; ++j) {
+      const double tolerance = 1e-9 * (1 + std::fabs(box[j].lo()) + std::fabs(box[j].hi()));
+      if (x[j] <= box[j].lo() + tolerance) at_lower[j] = 1;
+      if (x[j] >= box[j].hi() - tolerance) at_upper[j] = 1;
+    }
+  };
   for (int k = 0; k < count; ++k) {
     for (int direction : {1, -1}) {
       if (box[k].width() <= options_.skip_width) break;
+      if (direction > 0 ? at_lower[k] : at_upper[k]) continue;
       if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
       lp_->setObjectiveCoefficient(k, direction);
       previous = k;
@@ -136,6 +155,7 @@ void LinearRelaxationContractor::contract(Box& box) {
         return;  // no safe information from this LP
       }
       if (!lp_->isProvenOptimal()) continue;
+      mark_bounds();
       double bound;
       if (options_.rigorous) {
         std::fill(dense.begin(), dense.end(), 0.0);

@@ -14,7 +14,8 @@ class PropagationContractor : public Contractor {
     double min_reduction = 0.01;  // stop when a pass narrows no variable by more than this
     int max_passes = 30;
   };
-  explicit PropagationContractor(const LiftedSystem& system) : PropagationContractor(system, Options{}) {}
+  explicit PropagationContractor(const LiftedSystem& system)
+      : PropagationContractor(system, Options{}) {}
   PropagationContractor(const LiftedSystem& system, Options options)
       : system_(system), options_(options) {}
   void contract(Box& box) override;

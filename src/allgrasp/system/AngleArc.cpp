@@ -79,7 +79,9 @@ Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Int
   // the hull of the first and last branch that meet the domain.
   if (domain.width() > 1e6) return domain;  // many turns: k below stays exact and small
   const double turn = 2 * pi;
-  auto branch = [&](double k) { return intersect(angle + Interval(k) * Interval::two_pi(), domain); };
+  auto branch = [&](double k) {
+    return intersect(angle + Interval(k) * Interval::two_pi(), domain);
+  };
   double first = std::floor((domain.lo() - angle.hi()) / turn) - 1;
   double last = std::ceil((domain.hi() - angle.lo()) / turn) + 1;
   while (first <= last && branch(first).is_empty()) ++first;

@@ -42,8 +42,10 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
     }
     if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
       const std::size_t end = text.find('\n', i);
-      const std::string_view body = text.substr(i + 2, end == std::string_view::npos ? text.size() - i - 2 : end - i - 2);
-      if (!body.empty() && body[0] == '@') tokens.push_back({TokenKind::kPragma, std::string(body.substr(1)), line});
+      const std::string_view body =
+          text.substr(i + 2, end == std::string_view::npos ? text.size() - i - 2 : end - i - 2);
+      if (!body.empty() && body[0] == '@')
+        tokens.push_back({TokenKind::kPragma, std::string(body.substr(1)), line});
       i = end == std::string_view::npos ? text.size() : end;
       continue;
     }
@@ -81,7 +83,8 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
         }
       }
       if (j < text.size() && is_identifier_char(text[j]))
-        throw InputError(where(line), "malformed number '" + std::string(text.substr(i, j - i + 1)) + "'");
+        throw InputError(where(line),
+                         "malformed number '" + std::string(text.substr(i, j - i + 1)) + "'");
       tokens.push_back({TokenKind::kNumber, std::string(text.substr(i, j - i)), line});
       i = j;
       continue;

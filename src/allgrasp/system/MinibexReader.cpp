@@ -1,6 +1,7 @@
 #include "allgrasp/system/MinibexReader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -27,14 +28,14 @@ std::string lowercase(std::string s) {
 
 // Functions of IBEX that are not polynomial: named in the error so the user knows why.
 const std::set<std::string> kUnsupportedFunctions = {
-    "exp",  "log",  "ln",   "tan",  "acos", "asin", "atan", "atan2", "cosh", "sinh", "tanh",
-    "acosh", "asinh", "atanh", "sqrt", "abs", "max", "min", "sign", "floor", "ceil", "integer",
-    "chi", "diff", "inf", "sup", "mid"};
+    "exp",  "log",   "ln",    "tan",     "acos",  "asin", "atan", "atan2", "cosh",
+    "sinh", "tanh",  "acosh", "asinh",   "atanh", "sqrt", "abs",  "max",   "min",
+    "sign", "floor", "ceil",  "integer", "chi",   "diff", "inf",  "sup",   "mid"};
 const std::set<std::string> kUnsupportedKeywords = {"function", "return", "for", "minimize",
                                                     "inf",      "sup",    "mid"};
 
 struct VariableGroup {
-  int first = 0;               // index of component 0 in the parsed variable list
+  int first = 0;                // index of component 0 in the parsed variable list
   std::vector<int> dimensions;  // empty for a scalar
   int size() const {
     int n = 1;
@@ -56,6 +57,8 @@ class Parser {
   PolynomialSystem parse() {
     if (peek().kind == TokenKind::kEnd)
       throw InputError(file_, "empty file: expected a 'Variables' section");
+    skip_pragmas();
+    refuse_keyword();  // e.g. 'function' definitions, which come before the sections
     if (is_keyword("constants")) {
       advance();
       parse_constants();
@@ -68,7 +71,8 @@ class Parser {
       parse_constraints();
     }
     if (!is_keyword("end")) {
-      if (peek().kind == TokenKind::kEnd) fail_at(previous().line, "missing 'end' at the end of the file");
+      if (peek().kind == TokenKind::kEnd)
+        fail_at(previous().line, "missing 'end' at the end of the file");
       fail_here("expected 'end'");
     }
     advance();
@@ -176,11 +180,15 @@ class Parser {
         const Interval n = parse_constant_expression("the size of vector '" + name + "'");
         const int size = as_integer(n, line, "the size of vector '" + name + "'");
         if (size < 1) fail_at(line, "vector '" + name + "' must have a positive size");
-        if (group.dimensions.size() == 2) fail_at(line, "unsupported construct: arrays of more than two dimensions");
+        if (group.dimensions.size() == 2)
+          fail_at(line, "unsupported construct: arrays of more than two dimensions");
         group.dimensions.push_back(size);
         expect("]", "after the size of vector '" + name + "'");
       }
-      if (group.size() > 1'000'000) fail_at(line, "vector '" + name + "' is too large");
+      // The product in 64 bits: two dimensions of up to 1e9 each would overflow an int.
+      long long components = 1;
+      for (int d : group.dimensions) components *= d;
+      if (components > 1'000'000) fail_at(line, "vector '" + name + "' is too large");
       Interval domain = Interval::entire();
       if (is_keyword("in")) {
         advance();
@@ -191,7 +199,8 @@ class Parser {
       groups_[name] = group;
       expect_terminator("after the declaration of '" + name + "'");
     }
-    if (variables_.empty()) fail_at(previous().line, "the 'Variables' section declares no variable");
+    if (variables_.empty())
+      fail_at(previous().line, "the 'Variables' section declares no variable");
   }
 
   void parse_constraints() {
@@ -232,6 +241,7 @@ class Parser {
       const auto l = parse_bound_text(lo, true), h = parse_bound_text(hi, false);
       if (name.empty() || !ci || !si || !l || !h) fail_at(t.line, "malformed '//@angle' comment");
       pragma_angles_.push_back({name, Interval(*l, *h), *ci, *si});
+      pragma_angle_lines_.push_back(t.line);
     } else if (kind == "domain") {
       // //@domain x[3] lo hi  (a vector component whose domain differs from its vector's)
       std::string name, lo, hi;
@@ -240,6 +250,16 @@ class Parser {
       const auto l = parse_bound_text(lo, true), h = parse_bound_text(hi, false);
       if (!i || !l || !h || *l > *h) fail_at(t.line, "malformed '//@domain' comment");
       variables_[*i].domain = intersect(variables_[*i].domain, Interval(*l, *h));
+    } else if (kind == "name") {
+      // //@name q_2 q[2]  (a variable declared under an identifier, named back)
+      std::string alias, name;
+      in >> alias;
+      std::getline(in >> std::ws, name);
+      while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back())))
+        name.pop_back();
+      const auto i = index_of_name(alias);
+      if (!i || name.empty() || index_of_name(name)) fail_at(t.line, "malformed '//@name' comment");
+      variables_[*i].name = name;
     }
     // Other pragmas are comments to us.
   }
@@ -252,7 +272,8 @@ class Parser {
     if (text == "-oo") return -std::numeric_limits<double>::infinity();
     if (text == "oo" || text == "+oo") return std::numeric_limits<double>::infinity();
     const bool negative = !text.empty() && text[0] == '-';
-    auto value = parse_decimal(negative ? std::string_view(text).substr(1) : std::string_view(text));
+    auto value =
+        parse_decimal(negative ? std::string_view(text).substr(1) : std::string_view(text));
     if (!value) return std::nullopt;
     const Interval v = negative ? -*value : *value;
     return lower ? v.lo() : v.hi();
@@ -286,12 +307,15 @@ class Parser {
     return p.constant();
   }
   double parse_bound(bool lower, const std::string& what) {
-    const bool negative = is_symbol("-") && peek(1).kind == TokenKind::kIdentifier && peek(1).text == "oo";
-    const bool positive = is_symbol("+") && peek(1).kind == TokenKind::kIdentifier && peek(1).text == "oo";
+    const bool negative =
+        is_symbol("-") && peek(1).kind == TokenKind::kIdentifier && peek(1).text == "oo";
+    const bool positive =
+        is_symbol("+") && peek(1).kind == TokenKind::kIdentifier && peek(1).text == "oo";
     if (negative || positive) advance();
     if (peek().kind == TokenKind::kIdentifier && peek().text == "oo") {
       advance();
-      return negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+      return negative ? -std::numeric_limits<double>::infinity()
+                      : std::numeric_limits<double>::infinity();
     }
     const Interval v = parse_constant_expression(what);
     return lower ? v.lo() : v.hi();
@@ -302,9 +326,10 @@ class Parser {
       expect(",", "between the bounds of " + what);
       const double hi = parse_bound(false, "the upper bound of " + what);
       expect("]", "after the bounds of " + what);
-      if (lo == std::numeric_limits<double>::infinity() || hi == -std::numeric_limits<double>::infinity() || lo > hi)
-        fail_at(line, "empty domain [" + format_double(lo) + ", " + format_double(hi) + "] for " + what +
-                          " (the lower bound exceeds the upper one)");
+      if (lo == std::numeric_limits<double>::infinity() ||
+          hi == -std::numeric_limits<double>::infinity() || lo > hi)
+        fail_at(line, "empty domain [" + format_double(lo) + ", " + format_double(hi) + "] for " +
+                          what + " (the lower bound exceeds the upper one)");
       return Interval(lo, hi);
     }
     return parse_constant_expression("the domain of " + what);
@@ -313,7 +338,8 @@ class Parser {
   // ---- expressions --------------------------------------------------------------------------
   void check_size(const Polynomial& p, int line) const {
     if (p.size() > options_.max_terms)
-      fail_at(line, "the expansion of this expression exceeds " + std::to_string(options_.max_terms) + " terms");
+      fail_at(line, "the expansion of this expression exceeds " +
+                        std::to_string(options_.max_terms) + " terms");
   }
 
   Polynomial parse_expression() {
@@ -354,13 +380,34 @@ class Parser {
     return value;
   }
 
+  // Every recursion of the expression grammar passes through parse_unary or parse_power:
+  // bounding their depth keeps absurd nesting from overflowing the stack (each parenthesis
+  // costs two levels, so 250 nested parentheses still read).
+  class DepthGuard {
+   public:
+    explicit DepthGuard(const Parser& parser) : parser_(parser) {
+      if (parser_.depth_ >= kMaxDepth)
+        parser_.fail_at(parser_.peek().line, "expression nested too deeply");
+      ++parser_.depth_;
+    }
+    ~DepthGuard() { --parser_.depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+
+   private:
+    static constexpr int kMaxDepth = 500;
+    const Parser& parser_;
+  };
+
   Polynomial parse_unary() {
+    const DepthGuard guard(*this);
     if (accept("-")) return -parse_unary();
     if (accept("+")) return parse_unary();
     return parse_power();
   }
 
   Polynomial parse_power() {
+    const DepthGuard guard(*this);
     const int line = peek().line;
     Polynomial base = parse_primary();
     if (!accept("^")) return base;
@@ -379,7 +426,8 @@ class Parser {
                         std::to_string(options_.max_exponent) + ")");
     const int n = static_cast<int>(e.lo());
     if (base.is_constant()) return Polynomial(pow(base.constant(), n));
-    if (n < 0) fail_at(line, "a negative power of an expression of the variables is not polynomial");
+    if (n < 0)
+      fail_at(line, "a negative power of an expression of the variables is not polynomial");
     // Binary powering with the term limit checked before each product.
     Polynomial result(Interval(1.0));
     for (int k = n; k > 0;) {
@@ -392,7 +440,8 @@ class Parser {
 
   Polynomial multiply_checked(const Polynomial& a, const Polynomial& b, int line) const {
     if (a.size() * b.size() > options_.max_terms)
-      fail_at(line, "the expansion of this expression exceeds " + std::to_string(options_.max_terms) + " terms");
+      fail_at(line, "the expansion of this expression exceeds " +
+                        std::to_string(options_.max_terms) + " terms");
     Polynomial product = a * b;
     check_size(product, line);
     return product;
@@ -440,7 +489,8 @@ class Parser {
     if (accept("(")) {  // one-based: x(1), x(i, j)
       do {
         index.push_back(as_integer(parse_constant_expression("an index of '" + name + "'"), line,
-                                   "an index of '" + name + "'") - 1);
+                                   "an index of '" + name + "'") -
+                        1);
       } while (accept(","));
       expect(")", "after the index of '" + name + "'");
     } else {
@@ -451,14 +501,16 @@ class Parser {
       }
     }
     if (index.empty())
-      fail_at(line, "unsupported construct: the whole vector '" + name + "' in an expression (use its components)");
+      fail_at(line, "unsupported construct: the whole vector '" + name +
+                        "' in an expression (use its components)");
     if (index.size() != g.dimensions.size())
-      fail_at(line, "'" + name + "' has " + std::to_string(g.dimensions.size()) + " dimension(s), indexed with " +
-                        std::to_string(index.size()));
+      fail_at(line, "'" + name + "' has " + std::to_string(g.dimensions.size()) +
+                        " dimension(s), indexed with " + std::to_string(index.size()));
     int flat = 0;
     for (std::size_t k = 0; k < index.size(); ++k) {
       if (index[k] < 0 || index[k] >= g.dimensions[k])
-        fail_at(line, "index out of range for '" + name + "' (size " + std::to_string(g.dimensions[k]) + ")");
+        fail_at(line, "index out of range for '" + name + "' (size " +
+                          std::to_string(g.dimensions[k]) + ")");
       flat = flat * g.dimensions[k] + index[k];
     }
     return g.first + flat;
@@ -468,7 +520,8 @@ class Parser {
     const std::string lower = lowercase(name);
     if (lower != "cos" && lower != "sin" && lower != "sqr") {
       if (kUnsupportedFunctions.count(lower))
-        fail_at(line, "unsupported function '" + name + "' (allgrasp reads the polynomial subset of Minibex)");
+        fail_at(line, "unsupported function '" + name +
+                          "' (allgrasp reads the polynomial subset of Minibex)");
       fail_at(line, "unknown function '" + name + "'");
     }
     expect("(", "after '" + name + "'");
@@ -478,7 +531,8 @@ class Parser {
     if (argument.is_constant())
       return Polynomial(lower == "cos" ? cos(argument.constant()) : sin(argument.constant()));
     // Only the angle itself: one term, coefficient exactly 1, degree 1.
-    const bool plain_variable = argument.size() == 1 && argument.terms().begin()->first.degree() == 1 &&
+    const bool plain_variable = argument.size() == 1 &&
+                                argument.terms().begin()->first.degree() == 1 &&
                                 argument.terms().begin()->second == Interval(1.0);
     if (!plain_variable)
       fail_at(line, "unsupported construct: " + name +
@@ -508,7 +562,8 @@ class Parser {
   // ---- the final system ---------------------------------------------------------------------
   std::string fresh_name(const std::string& wanted) const {
     auto taken = [&](const std::string& n) {
-      return std::any_of(variables_.begin(), variables_.end(), [&](const Variable& v) { return v.name == n; }) ||
+      return std::any_of(variables_.begin(), variables_.end(),
+                         [&](const Variable& v) { return v.name == n; }) ||
              constants_.count(n) || groups_.count(n);
     };
     std::string n = wanted;
@@ -527,8 +582,10 @@ class Parser {
     for (const auto& c : constraints_)
       for (int v : c.polynomial.variables())
         if (angles_.count(v))
-          fail_at(c.line, "variable '" + variables_[v].name +
-                              "' appears both inside cos/sin and outside it; only one of the two is supported");
+          fail_at(
+              c.line,
+              "variable '" + variables_[v].name +
+                  "' appears both inside cos/sin and outside it; only one of the two is supported");
     // Final order: each substituted angle t is replaced, in place, by its cosine and sine.
     std::vector<int> new_index(variables_.size(), -1);
     PolynomialSystem system;
@@ -554,9 +611,17 @@ class Parser {
       }
       return q;
     };
-    for (const auto& c : constraints_) system.add_constraint({remap(c.polynomial), c.relation, c.line});
-    for (const auto& a : pragma_angles_)
+    for (const auto& c : constraints_)
+      system.add_constraint({remap(c.polynomial), c.relation, c.line});
+    for (std::size_t k = 0; k < pragma_angles_.size(); ++k) {
+      const AngleVariable& a = pragma_angles_[k];
+      // A variable replaced by its own cosine and sine is gone.
+      if (new_index[a.cosine] < 0 || new_index[a.sine] < 0)
+        fail_at(pragma_angle_lines_[k],
+                "malformed '//@angle' comment: '" + variables_[a.cosine].name + "' or '" +
+                    variables_[a.sine].name + "' is itself an angle inside cos/sin");
       system.add_angle({a.name, a.domain, new_index[a.cosine], new_index[a.sine]});
+    }
     return system;
   }
 
@@ -564,13 +629,15 @@ class Parser {
   std::string file_;
   MinibexOptions options_;
   std::size_t pos_ = 0;
+  mutable int depth_ = 0;  // nesting of parse_unary / parse_power
   std::map<std::string, Interval> constants_;
   std::map<std::string, VariableGroup> groups_;
   std::vector<Variable> variables_;
   std::vector<Constraint> constraints_;
-  std::map<int, Angle> angles_;     // by the angle variable's parsed index
-  std::set<int> substitutes_;       // parsed indices of cosine and sine variables
+  std::map<int, Angle> angles_;  // by the angle variable's parsed index
+  std::set<int> substitutes_;    // parsed indices of cosine and sine variables
   std::vector<AngleVariable> pragma_angles_;
+  std::vector<int> pragma_angle_lines_;  // where each of pragma_angles_ was written
 };
 
 }  // namespace

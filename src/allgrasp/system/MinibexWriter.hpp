@@ -9,7 +9,8 @@
 
 namespace allgrasp {
 
-void write_minibex(std::ostream& out, const PolynomialSystem& system, const std::string& title = "");
+void write_minibex(std::ostream& out, const PolynomialSystem& system,
+                   const std::string& title = "");
 std::string to_minibex(const PolynomialSystem& system, const std::string& title = "");
 
 }  // namespace allgrasp

@@ -19,7 +19,7 @@ class Reducer {
   Monomial reduce(const Monomial& m) {
     if (m.degree() <= 2) return m;
     auto [left, right] = split(m);
-    return Monomial(std::vector<Monomial::Factor>{as_factor(left), as_factor(right)}) ;
+    return Monomial(std::vector<Monomial::Factor>{as_factor(left), as_factor(right)});
   }
 
  private:
@@ -47,8 +47,8 @@ class Reducer {
                                " auxiliary variables for terms of high degree");
     const Monomial reduced = reduce(m);
     std::string name = "_aux" + std::to_string(auxiliaries_.size());
-    const int index = system_.add_variable(
-        {name, reduced.evaluate(system_.domain()), VariableRole::kAuxiliary});
+    const int index =
+        system_.add_variable({name, reduced.evaluate(system_.domain()), VariableRole::kAuxiliary});
     // aux - reduced = 0
     Polynomial definition = Polynomial::variable(index);
     definition.add_term(Interval(-1.0), reduced);
@@ -74,7 +74,8 @@ NormalForm to_normal_form(const PolynomialSystem& system, const NormalFormOption
   Reducer reducer(form.system, form.auxiliaries, options.max_auxiliaries);
   for (const auto& c : system.constraints()) {
     Polynomial p;
-    for (const auto& [m, coefficient] : c.polynomial.terms()) p.add_term(coefficient, reducer.reduce(m));
+    for (const auto& [m, coefficient] : c.polynomial.terms())
+      p.add_term(coefficient, reducer.reduce(m));
     form.system.add_constraint({std::move(p), c.relation, c.line});
   }
   return form;

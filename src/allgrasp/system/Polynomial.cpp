@@ -61,7 +61,9 @@ Polynomial::Polynomial(Interval constant) {
   if (!(constant.is_point() && constant.lo() == 0.0)) terms_.emplace(Monomial(), constant);
 }
 
-Polynomial Polynomial::variable(int index) { return term(Interval(1.0), Monomial::variable(index)); }
+Polynomial Polynomial::variable(int index) {
+  return term(Interval(1.0), Monomial::variable(index));
+}
 
 Polynomial Polynomial::term(Interval coefficient, Monomial monomial) {
   Polynomial p;
@@ -120,8 +122,13 @@ Polynomial Polynomial::operator-() const {
 
 Polynomial operator*(const Polynomial& a, const Polynomial& b) {
   Polynomial r;
+  const Interval one(1.0);
   for (const auto& [ma, ca] : a.terms_)
-    for (const auto& [mb, cb] : b.terms_) r.add_term(ca * cb, ma * mb);
+    for (const auto& [mb, cb] : b.terms_) {
+      // A factor 1 (a coefficient times a variable) keeps the other exactly: interval products
+      // of tiny magnitude (below 2^-969) step outward even when exact.
+      r.add_term(cb == one ? ca : ca == one ? cb : ca * cb, ma * mb);
+    }
   return r;
 }
 
@@ -162,8 +169,7 @@ std::string Polynomial::to_string(const std::function<std::string(int)>& name) c
       negative = true;
       magnitude = -c;
     }
-    const std::string lo = format_lower_bound(magnitude.lo());
-    const std::string hi = format_upper_bound(magnitude.hi());
+    const auto [lo, hi] = format_bounds(magnitude);
     if (lo == hi) {
       coefficient = lo;
     } else {

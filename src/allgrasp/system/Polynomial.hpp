@@ -21,7 +21,7 @@ namespace allgrasp {
 class Monomial {
  public:
   using Factor = std::pair<int, int>;  // (variable index, exponent >= 1)
-  Monomial() = default;  // the constant monomial 1
+  Monomial() = default;                // the constant monomial 1
   static Monomial variable(int index, int exponent = 1);
   explicit Monomial(std::vector<Factor> factors);
 

@@ -38,10 +38,10 @@ struct Constraint {
 
 // An angle t of the source text replaced by c = cos t, s = sin t (design.md section 2).
 struct AngleVariable {
-  std::string name;     // t
-  Interval domain;      // t's domain in the source
-  int cosine = -1;      // index of c
-  int sine = -1;        // index of s
+  std::string name;  // t
+  Interval domain;   // t's domain in the source
+  int cosine = -1;   // index of c
+  int sine = -1;     // index of s
 };
 
 class PolynomialSystem {

@@ -1,0 +1,86 @@
+// Bench runner: solves every Minibex system named on the command line (or every .mbx/.bch
+// file of a folder) and prints, per system, the solutions found and certified, boxes, LPs,
+// LPs per box and seconds, next to the expected count when one is known. Expected counts
+// come from a line "// expected-solutions: N" in the file, or from --expect NAME=N.
+//
+//   bench_systems [--time-limit T] [--expect Kin1.bch=16 ...] FILE_OR_FOLDER...
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/system/InputError.hpp"
+#include "allgrasp/system/MinibexReader.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+
+namespace fs = std::filesystem;
+using namespace allgrasp;
+
+namespace {
+
+std::string expected_in_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  static const std::regex pattern(R"(//\s*expected-solutions:\s*([0-9]+))");
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, pattern)) return m[1].str();
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double time_limit = 300;
+  std::map<std::string, std::string> expected;
+  std::vector<fs::path> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--time-limit" && i + 1 < argc) {
+      time_limit = std::stod(argv[++i]);
+    } else if (a == "--expect" && i + 1 < argc) {
+      const std::string e = argv[++i];
+      const auto eq = e.find('=');
+      if (eq != std::string::npos) expected[e.substr(0, eq)] = e.substr(eq + 1);
+    } else if (fs::is_directory(a)) {
+      for (const auto& entry : fs::directory_iterator(a))
+        if (entry.path().extension() == ".mbx" || entry.path().extension() == ".bch")
+          files.push_back(entry.path());
+    } else {
+      files.emplace_back(a);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::printf("%-28s %8s %6s %9s %9s %9s %7s %9s %9s\n", "system", "expected", "found", "certified",
+              "status", "boxes", "LPs", "LPs/box", "seconds");
+  for (const auto& file : files) {
+    const std::string name = file.filename().string();
+    const std::string want = expected.count(name) ? expected[name] : expected_in_file(file);
+    try {
+      const NormalForm form = to_normal_form(read_minibex_file(file.string()));
+      const LiftedSystem lifted = lift(form);
+      SolverOptions options;
+      options.time_limit = time_limit;
+      const SolveResult r = solve(lifted, options);
+      const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
+                                           [](const SolutionBox& s) { return s.certified; });
+      const auto& st = r.statistics;
+      std::printf("%-28s %8s %6zu %9ld %9s %9ld %7ld %9.1f %9.3f\n", name.c_str(), want.c_str(),
+                  r.solutions.size(), certified,
+                  r.status == SolveStatus::kComplete ? "complete" : "stopped", st.boxes_processed,
+                  st.lp_solved,
+                  st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0, st.seconds);
+    } catch (const InputError& e) {
+      std::printf("%-28s %8s  refused: %s\n", name.c_str(), want.c_str(), e.what());
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
