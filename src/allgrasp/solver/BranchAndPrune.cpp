@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "allgrasp/solver/BoxQueue.hpp"
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LinearRelaxation.hpp"
 #include "allgrasp/solver/Propagation.hpp"
@@ -48,34 +49,34 @@ class Search {
         throw InputError("variable '" + system_.names[i] + "'",
                          "unbounded domain " + initial[i].to_string() +
                              " that the constraints do not bound; give it a finite domain");
-    std::vector<Box> stack{initial};
+    BoxQueue queue;
+    queue.push(std::move(initial));
     auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    while (!stack.empty()) {
+    while (!queue.empty()) {
       if ((options_.max_boxes > 0 && statistics_.boxes_processed >= options_.max_boxes) ||
           (options_.time_limit > 0 && elapsed() > options_.time_limit)) {
         result.status = SolveStatus::kStopped;
         break;
       }
-      Box box = std::move(stack.back());
-      stack.pop_back();
+      Box box = *queue.pop();
       ++statistics_.boxes_processed;
-      process(box, stack);
+      process(box, queue);
       if (options_.progress && statistics_.boxes_processed % 256 == 0) {
-        statistics_.open_boxes = static_cast<long>(stack.size());
+        statistics_.open_boxes = static_cast<long>(queue.size());
         statistics_.seconds = elapsed();
         fill_lp_statistics();
         statistics_.solutions = static_cast<long>(certificates_.size() + uncertified_.size());
         options_.progress(statistics_);
       }
     }
-    for (auto& b : stack) result.open_boxes.push_back(head(b, system_.form_count));
+    for (const auto& b : queue.contents()) result.open_boxes.push_back(head(b, system_.form_count));
     for (const auto& c : certificates_) result.solutions.push_back({c.enclosure, true});
     std::vector<Box> loose = uncertified_;
     if (options_.merge_uncertified && result.square) loose = merge_touching(std::move(loose));
     for (auto& b : loose) result.solutions.push_back({std::move(b), false});
-    statistics_.open_boxes = static_cast<long>(stack.size());
+    statistics_.open_boxes = static_cast<long>(queue.size());
     statistics_.seconds = elapsed();
     statistics_.solutions = static_cast<long>(result.solutions.size());
     fill_lp_statistics();
@@ -148,7 +149,7 @@ class Search {
     certificates_.push_back(*certificate);
   }
 
-  void process(Box& box, std::vector<Box>& stack) {
+  void process(Box& box, BoxQueue& queue) {
     if (inside_certified(box)) return;
     // A small box may be certifiable as it is, which saves its LPs.
     if (certifiable(box)) {
@@ -165,8 +166,8 @@ class Search {
     ++statistics_.boxes_split;
     system_.complete(left);
     system_.complete(right);
-    stack.push_back(std::move(right));
-    stack.push_back(std::move(left));
+    queue.push(std::move(right));
+    queue.push(std::move(left));
   }
 
   static std::vector<Box> merge_touching(std::vector<Box> boxes) {
