@@ -75,6 +75,18 @@ std::vector<LinearRow> LinearRelaxationContractor::relaxation(const Box& box) co
   return rows;
 }
 
+bool LinearRelaxationContractor::certify_infeasible(const std::vector<LinearRow>& rows,
+                                                    const Box& box) const {
+  double* ray = lp_->infeasibilityRay();
+  if (ray == nullptr) return false;
+  const std::size_t m = rows.size();
+  // CLP's sign convention for rays differs between versions: try both signs.
+  std::vector<double> y(ray, ray + m), minus(m);
+  delete[] ray;
+  for (std::size_t i = 0; i < m; ++i) minus[i] = -y[i];
+  return proves_infeasible(rows, y, box) || proves_infeasible(rows, minus, box);
+}
+
 void LinearRelaxationContractor::contract(Box& box) {
   if (box.is_empty()) return;
   // An unbounded column can make an LP unbounded, and its safe bound is -oo anyway: leave
@@ -111,7 +123,6 @@ void LinearRelaxationContractor::contract(Box& box) {
 
   std::vector<double> dense(n, 0.0);
   const int count = static_cast<int>(system_.original_count);
-  bool first = true;
   int previous = -1;
   // A variable that an LP solution already puts at its lower (upper) bound cannot be raised
   // (lowered) by minimising (maximising) it: skip that LP.
@@ -131,21 +142,13 @@ void LinearRelaxationContractor::contract(Box& box) {
       if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
       lp_->setObjectiveCoefficient(k, direction);
       previous = k;
-      if (first)
-        lp_->dual();
-      else
-        lp_->primal(1);
-      first = false;
+      // Dual simplex also after an objective change: measured on Dietmaier's platform it
+      // finds 31 solutions in the time the warm primal finds 21 (its duals give tighter safe
+      // bounds), and it leaves Farkas rays for infeasible LPs.
+      lp_->dual();
       ++statistics_.lp_solved;
       if (lp_->isProvenPrimalInfeasible()) {
-        double* ray = lp_->infeasibilityRay();
-        bool certified = false;
-        if (ray != nullptr) {
-          std::vector<double> y(ray, ray + m), minus(m);
-          for (int i = 0; i < m; ++i) minus[i] = -y[i];
-          certified = proves_infeasible(rows, y, box) || proves_infeasible(rows, minus, box);
-          delete[] ray;
-        }
+        const bool certified = certify_infeasible(rows, box);
         if (!options_.rigorous || certified) {
           ++statistics_.infeasible_certified;
           box.set_empty();

@@ -47,6 +47,9 @@ class LinearRelaxationContractor : public Contractor {
   std::vector<LinearRow> relaxation(const Box& box) const;
 
  private:
+  // Does the LP's infeasibility ray check out as a Farkas certificate over the box?
+  bool certify_infeasible(const std::vector<LinearRow>& rows, const Box& box) const;
+
   const LiftedSystem& system_;
   Options options_;
   std::unique_ptr<ClpSimplex> lp_;  // one LP per contractor (per worker), warm-started
