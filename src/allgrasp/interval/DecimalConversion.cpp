@@ -110,9 +110,11 @@ std::pair<std::string, std::string> format_bounds(const Interval& x) {
   std::string lo = format_lower_bound(x.lo()), hi = format_upper_bound(x.hi());
   if (lo == hi) return {lo, hi};
   // Shortest texts sit inside the neighbouring ulps; for a point or two adjacent doubles they
-  // may cross. Exact expansions never do.
-  if (x.is_point() || std::strtod(lo.c_str(), nullptr) > std::strtod(hi.c_str(), nullptr) ||
-      rounding::next_up(x.lo()) >= x.hi()) {
+  // may cross. Exact expansions never do. An infinite bound ("oo", which strtod reads as 0)
+  // never crosses.
+  if (x.is_bounded() &&
+      (x.is_point() || std::strtod(lo.c_str(), nullptr) > std::strtod(hi.c_str(), nullptr) ||
+       rounding::next_up(x.lo()) >= x.hi())) {
     if (std::isfinite(x.lo())) lo = format_exact(x.lo());
     if (std::isfinite(x.hi())) hi = format_exact(x.hi());
   }

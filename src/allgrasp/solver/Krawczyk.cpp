@@ -116,9 +116,15 @@ std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> 
     if (!step.allFinite()) return std::nullopt;
     for (std::size_t j = 0; j < n; ++j) x[j] -= step(j);
     const double size = step.lpNorm<Eigen::Infinity>();
-    if (size <= 1e-15 * (1 + Eigen::Map<Eigen::VectorXd>(x.data(), n).lpNorm<Eigen::Infinity>()))
-      return x;
-    if (it > 3 && size > last_step) return std::nullopt;  // not converging
+    const double scale = 1 + Eigen::Map<Eigen::VectorXd>(x.data(), n).lpNorm<Eigen::Infinity>();
+    // Near the root the steps reach rounding noise and stop shrinking: that is convergence
+    // (certification decides rigorously); growth far from that floor is divergence.
+    // The floor grows with the Jacobian's condition (seen at 1e-11 on Dietmaier's platform).
+    if (size <= 1e-15 * scale) return x;
+    if (it > 3 && size > last_step) {
+      if (size <= 1e-8 * scale) return x;
+      return std::nullopt;
+    }
     last_step = size;
   }
   return x;
