@@ -93,9 +93,8 @@ class Search {
 
   bool inside_certified(const Box& box) const {
     const Box form = head(box, system_.form_count);
-    return std::any_of(
-        certificates_.begin(), certificates_.end(),
-        [&](const KrawczykOperator::Certificate& c) { return c.region.contains(form); });
+    return std::any_of(regions_.begin(), regions_.end(),
+                       [&](const Box& region) { return region.contains(form); });
   }
 
   void shrink(Box& box) {
@@ -143,6 +142,9 @@ class Search {
     for (const auto& c : system_.form.system.constraints())
       if (c.relation != Relation::kEqual && !c.allowed_values().contains(c.polynomial.evaluate(e)))
         return;
+    // Every region proven to hold one solution lets boxes inside it go, also when the
+    // solution was known from another region.
+    regions_.push_back(certificate->region);
     for (const auto& other : certificates_)
       if (other.region.contains(e) || certificate->region.contains(other.enclosure))
         return;  // known
@@ -203,7 +205,8 @@ class Search {
   Box domain_;
   // Relative width below which Newton and Krawczyk are tried.
   static constexpr double certify_width_ = 0.05;
-  std::vector<KrawczykOperator::Certificate> certificates_;
+  std::vector<KrawczykOperator::Certificate> certificates_;  // one per solution
+  std::vector<Box> regions_;  // each holds exactly one solution, a recorded one
   std::vector<Box> uncertified_;
   SolverStatistics statistics_;
 };
