@@ -14,10 +14,14 @@ function(allgrasp_layer_test layer)
     ALLGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ALLGRASP_BINARY="$<TARGET_FILE:allgrasp>"
     ALLGRASP_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
-  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
+                       PROPERTIES LABELS ${layer} TIMEOUT 600)
 endfunction()
 
 allgrasp_layer_test(interval PkgConfig::MPFR)
 allgrasp_layer_test(system)
 allgrasp_layer_test(solver)
 allgrasp_layer_test(app)
+if(TARGET test_app)
+  add_dependencies(test_app allgrasp)
+endif()

@@ -40,7 +40,8 @@ class Interval {
   constexpr bool is_point() const { return lo_ == hi_; }
   constexpr bool is_bounded() const { return lo_ > -kInf && hi_ < kInf; }
   constexpr bool is_unbounded() const { return !is_empty() && !is_bounded(); }
-  constexpr bool contains(double x) const { return lo_ <= x && x <= hi_; }
+  // Members are real numbers: an infinite x is never one.
+  constexpr bool contains(double x) const { return lo_ <= x && x <= hi_ && x > -kInf && x < kInf; }
   constexpr bool contains(const Interval& x) const {
     return x.is_empty() || (lo_ <= x.lo_ && x.hi_ <= hi_);
   }
