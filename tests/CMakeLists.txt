@@ -10,6 +10,7 @@ function(allgrasp_layer_test layer)
   add_executable(test_${layer} ${sources})
   target_compile_options(test_${layer} PRIVATE ${ALLGRASP_WARNINGS})
   target_link_libraries(test_${layer} PRIVATE allgrasp_core GTest::gtest_main ${ARGN})
+  target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${layer} PRIVATE
     ALLGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ALLGRASP_BINARY="$<TARGET_FILE:allgrasp>"

@@ -18,17 +18,9 @@
 #include "allgrasp/system/MinibexReader.hpp"
 #include "allgrasp/system/Polynomial.hpp"
 #include "allgrasp/system/PolynomialSystem.hpp"
+#include "support/random.hpp"
 
 namespace allgrasp::test {
-
-using Rng = std::mt19937_64;
-
-inline double uniform(Rng& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-inline int uniform_int(Rng& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
-}
 
 // A random monomial over variables [0, variables) of total degree `degree`.
 inline Monomial random_monomial(Rng& rng, int variables, int degree) {

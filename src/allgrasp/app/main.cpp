@@ -75,7 +75,13 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
       std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
                    s.open_boxes, s.solutions, s.seconds);
     };
-  const SolveResult result = solve(lifted, options);
+  const SolveResult result = [&] {
+    try {
+      return solve(lifted, options);
+    } catch (const InputError& e) {
+      throw InputError(file + ": " + e.where(), e.problem());  // name the file too
+    }
+  }();
   const auto json = solution_json(form.system, result);
   if (table) {
     std::cout << solution_table(form.system, result);

@@ -130,6 +130,19 @@ std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> 
   return x;
 }
 
+Box KrawczykOperator::tighten(Box enclosure) const {
+  // K maps a box around a regular root into a much smaller one (quadratically near the root):
+  // iterate while that pays.
+  for (int k = 0; k < 20; ++k) {
+    const Result next = apply(enclosure);
+    if (next.image.is_empty()) break;  // rounding at the floor: keep the last proven enclosure
+    const double before = enclosure.max_width(), after = next.image.max_width();
+    enclosure = next.image;
+    if (!(after < 0.5 * before)) break;
+  }
+  return enclosure;
+}
+
 std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(
     const std::vector<double>& point) const {
   if (!applies_) return std::nullopt;
@@ -143,11 +156,7 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(
     }
     const Result r = apply(Box(v));
     if (r.image.is_empty()) continue;  // no solution this close to the point: look wider
-    if (r.unique) {
-      // One more application tightens the enclosure (K is a contraction near the solution).
-      const Result tight = apply(r.image);
-      return Certificate{Box(v), tight.image.is_empty() ? r.image : tight.image};
-    }
+    if (r.unique) return Certificate{Box(v), tighten(r.image)};
   }
   return std::nullopt;
 }
@@ -163,10 +172,7 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_around(
     v[j] = Interval(h.lo() - grow, h.hi() + grow);
   }
   const Result r = apply(Box(v));
-  if (r.unique) {
-    const Result tight = apply(r.image);
-    return Certificate{Box(v), tight.image.is_empty() ? r.image : tight.image};
-  }
+  if (r.unique) return Certificate{Box(v), tighten(r.image)};
   return certify_near(point);
 }
 

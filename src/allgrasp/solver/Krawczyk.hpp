@@ -43,6 +43,8 @@ class KrawczykOperator {
   std::optional<Certificate> certify_around(const Box& box, const std::vector<double>& point) const;
 
  private:
+  // Applies K to an enclosure of the root until it stops shrinking.
+  Box tighten(Box enclosure) const;
   std::vector<Interval> evaluate(const Box& box) const;
   std::vector<std::vector<Interval>> jacobian(const Box& box) const;
 

@@ -1,0 +1,344 @@
+// The allgrasp command line, run as a program on temporary files: `solve` writes the JSON of
+// design.md section 4 and exits 0 for any complete or stopped search; bad input exits 2 with one
+// line on stderr naming the file (and the line where there is one); `normal-form` prints
+// Minibex that reads back.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "allgrasp/system/MinibexReader.hpp"
+#include "allgrasp/system/PolynomialSystem.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Outcome {
+  int status = -1;  // exit status (124: timed out), -1 when the program did not exit normally
+  std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(ALLGRASP_BINARY)) GTEST_SKIP() << "no allgrasp binary at " << ALLGRASP_BINARY;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("allgrasp-cli-" + std::to_string(::getpid()) + "-" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
+  }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  // Runs `allgrasp <arguments>` (already quoted) with stdout and stderr to files.
+  Outcome run(const std::string& arguments) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    // A time limit so that a hanging program fails the test instead of blocking it.
+    const std::string limit = fs::exists("/usr/bin/timeout") ? "/usr/bin/timeout 60 " : "";
+    const std::string command = limit + quoted(ALLGRASP_BINARY) + " " + arguments + " > " +
+                                quoted(out.string()) + " 2> " + quoted(err.string()) +
+                                " < /dev/null";
+    const int raw = std::system(command.c_str());
+    Outcome r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  Outcome solve(const fs::path& file, const std::string& options = "") {
+    return run("solve " + quoted(file.string()) + (options.empty() ? "" : " " + options));
+  }
+
+  // Exit status 2, nothing on stdout, one line on stderr naming the file (and "file:line:"
+  // when line > 0) and containing `phrase`.
+  ::testing::AssertionResult refused(const std::string& name, const std::string& text, int line,
+                                     const std::string& phrase) {
+    const fs::path file = write(name, text);
+    const Outcome r = solve(file);
+    auto failure = [&]() {
+      return ::testing::AssertionFailure() << name << ": exit " << r.status << ", stderr '" << r.err
+                                           << "', stdout '" << r.out.substr(0, 200) << "': ";
+    };
+    if (r.status != 2) return failure() << "expected exit status 2";
+    if (!r.out.empty()) return failure() << "expected nothing on stdout";
+    if (r.err.empty() || r.err.back() != '\n' || r.err.find('\n') != r.err.size() - 1)
+      return failure() << "expected exactly one line on stderr";
+    if (r.err.find(name) == std::string::npos)
+      return failure() << "the message lacks the file name";
+    if (line > 0 && r.err.find(name + ":" + std::to_string(line) + ":") == std::string::npos)
+      return failure() << "the message lacks '" << name << ":" << line << ":'";
+    if (!phrase.empty() && r.err.find(phrase) == std::string::npos)
+      return failure() << "the message lacks '" << phrase << "'";
+    return ::testing::AssertionSuccess();
+  }
+
+  fs::path dir_;
+};
+
+// [lo, hi] of a JSON bound pair (numbers; "oo" / "-oo" for infinities).
+std::pair<double, double> bounds(const json& pair) {
+  auto value = [](const json& v) {
+    if (v.is_string()) return v.get<std::string>() == "oo" ? HUGE_VAL : -HUGE_VAL;
+    return v.get<double>();
+  };
+  return {value(pair.at(0)), value(pair.at(1))};
+}
+
+const char* kCircleLine =
+    "// The unit circle and the diagonal: two solutions (+-1/sqrt 2, +-1/sqrt 2).\n"
+    "Variables\n"
+    "  x in [-2, 2];\n"
+    "  y in [-2, 2];\n"
+    "Constraints\n"
+    "  x^2 + y^2 = 1;\n"
+    "  x - y = 0;\n"
+    "end\n";
+
+TEST_F(Cli, SolvePrintsJson) {
+  const Outcome r = solve(write("circle.mbx", kCircleLine));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "complete");
+  EXPECT_EQ(j.at("variables"), json::array({"x", "y"}));
+  ASSERT_EQ(j.at("solutions").size(), 2u) << r.out;
+  EXPECT_FALSE(j.contains("open_boxes"));
+  const double s = std::sqrt(0.5);
+  std::vector<bool> seen(2, false);
+  for (const auto& sol : j.at("solutions")) {
+    EXPECT_EQ(sol.at("certified"), true);
+    const auto [xl, xh] = bounds(sol.at("box").at("x"));
+    const auto [yl, yh] = bounds(sol.at("box").at("y"));
+    EXPECT_LE(xl, xh);
+    EXPECT_LT(xh - xl, 1e-6);
+    for (int k = 0; k < 2; ++k) {
+      const double v = k == 0 ? s : -s;
+      if (xl <= v && v <= xh && yl <= v && v <= yh) seen[k] = true;
+    }
+  }
+  EXPECT_TRUE(seen[0] && seen[1]) << r.out;
+  const json& stats = j.at("stats");
+  for (const char* key : {"boxes_processed", "lp_solved", "wall_seconds", "certified"})
+    EXPECT_TRUE(stats.contains(key)) << key;
+  EXPECT_EQ(stats.at("certified"), 2);
+  // A summary line on stderr (not a terminal: no progress line).
+  EXPECT_NE(r.err.find("complete"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, SolveWritesJsonFile) {
+  const fs::path system = write("circle.mbx", kCircleLine);
+  const fs::path out = dir_ / "result.json";
+  const Outcome r = solve(system, "--json " + quoted(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const json j = json::parse(read_text(out));
+  EXPECT_EQ(j.at("status"), "complete");
+  EXPECT_EQ(j.at("solutions").size(), 2u);
+}
+
+TEST_F(Cli, SolveExampleFile) {
+  const fs::path example = fs::path(ALLGRASP_SOURCE_DIR) / "examples" / "planar-2r-ik.mbx";
+  const Outcome r = solve(example);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "complete");
+  ASSERT_EQ(j.at("solutions").size(), 2u);
+  for (const auto& sol : j.at("solutions")) {
+    EXPECT_EQ(sol.at("certified"), true);
+    ASSERT_TRUE(sol.contains("angles"));
+    const auto [lo, hi] = bounds(sol.at("angles").at("t2"));
+    EXPECT_NEAR(std::fabs(0.5 * (lo + hi)), std::acos(0.1), 1e-9);
+  }
+}
+
+TEST_F(Cli, MalformedMinibex) {
+  EXPECT_TRUE(refused("unknown.mbx", "Variables\n  x in [0, 1];\nConstraints\n  x + z = 1;\nend\n",
+                      4, "'z'"));
+  EXPECT_TRUE(refused("semicolon.mbx",
+                      "Variables\n  x in [0, 1]\n  y in [0, 1];\nConstraints\n  x = y;\nend\n", 2,
+                      "';'"));
+  EXPECT_TRUE(refused("domain.mbx", "Variables\n  x in [2, 1];\nConstraints\n  x = 1;\nend\n", 2,
+                      "[2, 1]"));
+  EXPECT_TRUE(refused("unsupported.mbx",
+                      "Variables\n  x in [0, 1];\nConstraints\n\n  exp(x) = 1;\nend\n", 5, ""));
+  EXPECT_TRUE(refused("empty.mbx", "", 0, "empty"));
+  std::string garbage;
+  for (int k = 0; k < 300; ++k) garbage += static_cast<char>((k * 151 + 7) % 256);
+  EXPECT_TRUE(refused("garbage.mbx", garbage, 0, ""));
+  // A line for the garbage too: "garbage.mbx:<n>:".
+  const Outcome r = solve(dir_ / "garbage.mbx");
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("garbage\\.mbx:[0-9]+:"))) << r.err;
+}
+
+TEST_F(Cli, MissingFile) {
+  const Outcome r = solve(dir_ / "absent.mbx");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("absent.mbx"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST_F(Cli, NoConstraints) {
+  EXPECT_TRUE(
+      refused("free.mbx", "Variables\n  x in [0, 1];\n  y in [0, 1];\nend\n", 0, "no constraints"));
+}
+
+TEST_F(Cli, UnboundedVariable) {
+  // x y = 0 with y in [0, 1] holds for every x when y = 0: nothing bounds x.
+  EXPECT_TRUE(refused("unbounded.mbx",
+                      "Variables\n  x;\n  y in [0, 1];\nConstraints\n  x*y = 0;\nend\n", 0, "'x'"));
+}
+
+TEST_F(Cli, UnboundedVariableThatPropagationBounds) {
+  // x has no domain but x + y = 1 with y in [0, 1] bounds it: solved, exit 0.
+  const Outcome r = solve(write("bounded.mbx",
+                                "Variables\n  x;\n  y in [0, 1];\nConstraints\n  x + y = 1;\n"
+                                "  x - y = 0.5;\nend\n"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "complete");
+  ASSERT_EQ(j.at("solutions").size(), 1u);
+  const auto [lo, hi] = bounds(j.at("solutions")[0].at("box").at("x"));
+  EXPECT_LE(lo, 0.75);
+  EXPECT_GE(hi, 0.75);
+}
+
+TEST_F(Cli, MaxBoxesStops) {
+  const Outcome r = solve(write("circle.mbx", kCircleLine), "--max-boxes 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "stopped");
+  ASSERT_TRUE(j.contains("open_boxes")) << r.out;
+  EXPECT_GE(j.at("open_boxes").size(), 1u);
+  EXPECT_LE(j.at("stats").at("boxes_processed").get<long>(), 1);
+  // The open boxes and the solutions still cover both solutions.
+  const double s = std::sqrt(0.5);
+  for (double v : {s, -s}) {
+    bool covered = false;
+    auto holds = [&](const json& box) {
+      const auto [xl, xh] = bounds(box.at("x"));
+      const auto [yl, yh] = bounds(box.at("y"));
+      return xl <= v && v <= xh && yl <= v && v <= yh;
+    };
+    for (const auto& b : j.at("open_boxes")) covered = covered || holds(b);
+    for (const auto& sol : j.at("solutions")) covered = covered || holds(sol.at("box"));
+    EXPECT_TRUE(covered) << v << " lost: " << r.out;
+  }
+  EXPECT_NE(r.err.find("stopped"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, InfeasibleSystemIsComplete) {
+  for (const char* text : {"Variables\n  x in [-2, 2];\nConstraints\n  x^2 = -1;\nend\n",
+                           "Variables\n  x in [-2, 2];\n  y in [-2, 2];\nConstraints\n"
+                           "  x^2 + y^2 = 1;\n  x^2 + y^2 = 4;\nend\n",
+                           "Variables\n  x in [-2, 2];\n  y in [-2, 2];\nConstraints\n"
+                           "  x^2 + y^2 = 1;\n  x + y = 1.5;\nend\n"}) {
+    const Outcome r = solve(write("infeasible.mbx", text));
+    ASSERT_EQ(r.status, 0) << text << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j.at("status"), "complete") << text;
+    EXPECT_TRUE(j.at("solutions").empty()) << text << r.out;
+  }
+}
+
+TEST_F(Cli, BadOptions) {
+  const fs::path file = write("circle.mbx", kCircleLine);
+  for (const char* option : {"--sigma 0", "--sigma -1", "--max-boxes -3", "--no-such-option"}) {
+    const Outcome r = solve(file, option);
+    EXPECT_NE(r.status, 0) << option;
+    EXPECT_TRUE(r.out.empty() || r.out.find("\"solutions\"") == std::string::npos) << option;
+  }
+  EXPECT_NE(run("").status, 0);
+  EXPECT_NE(run("frobnicate").status, 0);
+}
+
+TEST_F(Cli, NormalFormReadsBack) {
+  const char* cubic =
+      "Variables\n"
+      "  x in [-2, 2];\n"
+      "  y in [-2, 2];\n"
+      "Constraints\n"
+      "  x^3 - 2*x*y^2 + y = 0.5;\n"
+      "  x^2 + y^2 = 1;\n"
+      "end\n";
+  const fs::path original = write("cubic.mbx", cubic);
+  const Outcome r = run("normal-form " + quoted(original.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_FALSE(r.out.empty());
+  allgrasp::PolynomialSystem normal;
+  try {
+    normal = allgrasp::read_minibex(r.out, "normal-form output");
+  } catch (const std::exception& e) {
+    FAIL() << "the normal form does not read back: " << e.what() << "\n" << r.out;
+  }
+  // More variables (auxiliaries) and constraints (their definitions), every term of degree
+  // at most 2.
+  EXPECT_GT(normal.size(), 2u);
+  EXPECT_GT(normal.constraints().size(), 2u);
+  for (const auto& c : normal.constraints()) EXPECT_LE(c.polynomial.degree(), 2) << r.out;
+  ASSERT_TRUE(normal.find("x").has_value());
+  ASSERT_TRUE(normal.find("y").has_value());
+
+  // Solving the printed normal form finds the same solutions.
+  const fs::path printed = write("cubic-normal.mbx", r.out);
+  const Outcome a = solve(original), b = solve(printed);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const json ja = json::parse(a.out), jb = json::parse(b.out);
+  EXPECT_EQ(ja.at("status"), "complete");
+  EXPECT_EQ(jb.at("status"), "complete");
+  ASSERT_GT(ja.at("solutions").size(), 0u);
+  ASSERT_EQ(ja.at("solutions").size(), jb.at("solutions").size()) << a.out << b.out;
+  for (const auto& sa : ja.at("solutions")) {
+    const auto [xl, xh] = bounds(sa.at("box").at("x"));
+    const auto [yl, yh] = bounds(sa.at("box").at("y"));
+    bool found = false;
+    for (const auto& sb : jb.at("solutions")) {
+      const auto [ul, uh] = bounds(sb.at("box").at("x"));
+      const auto [vl, vh] = bounds(sb.at("box").at("y"));
+      if (ul <= xh && xl <= uh && vl <= yh && yl <= vh) found = true;
+    }
+    EXPECT_TRUE(found) << sa.dump();
+  }
+}
+
+TEST_F(Cli, NormalFormOfBadFile) {
+  const fs::path file =
+      write("bad.mbx", "Variables\n  x in [0, 1];\nConstraints\n  x + w = 1;\nend\n");
+  const Outcome r = run("normal-form " + quoted(file.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.mbx:4:"), std::string::npos) << r.err;
+}
+
+}  // namespace
