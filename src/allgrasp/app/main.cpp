@@ -6,6 +6,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
@@ -98,6 +101,45 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   return 0;
 }
 
+struct GraspProblem {
+  HandModel hand;
+  Grasp grasp;
+};
+
+GraspProblem load_grasp_problem(const std::string& grasp_file, const std::string& hand_file) {
+  GraspProblem p;
+  p.grasp = read_grasp_yaml(grasp_file);
+  const std::string hand_path = hand_file.empty() ? p.grasp.hand : hand_file;
+  if (hand_path.empty())
+    throw InputError(grasp_file, "no hand: give 'hand:' in the grasp file or --hand HAND.yaml");
+  p.hand = read_hand_yaml(hand_path);
+  check_grasp_against_hand(p.grasp, p.hand);
+  return p;
+}
+
+int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
+              bool sigma_given, const std::string& json_path) {
+  const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
+  const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
+  // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
+  if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
+  const NormalForm form = to_normal_form(f.system);
+  const LiftedSystem lifted = lift(form);
+  if (isatty(STDERR_FILENO))
+    options.progress = [](const SolverStatistics& s) {
+      std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
+                   s.open_boxes, s.solutions, s.seconds);
+    };
+  const SolveResult result = solve(lifted, options);
+  const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
+  write_output(json_path, json.dump(1) + "\n");
+  std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
+               grasp_file.c_str(), result.status == SolveStatus::kComplete ? "complete" : "stopped",
+               f.expected_dimension, result.solutions.size(), result.statistics.boxes_processed,
+               result.statistics.lp_solved, result.statistics.seconds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,6 +180,26 @@ int main(int argc, char** argv) {
   std::string normal_file;
   normal_cmd->add_option("system", normal_file, "the system (Minibex)")->required();
 
+  auto* export_cmd =
+      app.add_subcommand("export", "print the polynomial system of a grasp as Minibex");
+  std::string grasp_file, hand_file;
+  export_cmd->add_option("grasp", grasp_file, "the grasp (YAML)")->required();
+  export_cmd->add_option("--hand", hand_file, "the hand (YAML); default: the grasp file's 'hand:'");
+
+  auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");
+  SolverOptions grasp_options;
+  grasp_cmd->add_option("grasp", grasp_file, "the grasp (YAML)")->required();
+  grasp_cmd->add_option("--hand", hand_file, "the hand (YAML); default: the grasp file's 'hand:'");
+  auto* grasp_sigma = grasp_cmd
+                          ->add_option("--sigma", grasp_options.sigma,
+                                       "width of solution boxes (default: from the dimension)")
+                          ->check(CLI::PositiveNumber);
+  grasp_cmd->add_option("--json", json_path, "write the result here instead of standard output");
+  grasp_cmd->add_option("--max-boxes", grasp_options.max_boxes, "stop after this many boxes")
+      ->check(CLI::NonNegativeNumber);
+  grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
+      ->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,6 +212,17 @@ int main(int argc, char** argv) {
                      threads);
       return run_solve(file, options, json_path, table);
     }
+    if (*export_cmd) {
+      const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
+      const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
+      std::cout << to_minibex(
+          f.system, "grasp " + grasp_file + " on hand " + p.hand.name + " (lengths in units of " +
+                        std::to_string(f.length_scale) + " m), expected dimension " +
+                        std::to_string(f.expected_dimension));
+      return 0;
+    }
+    if (*grasp_cmd)
+      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path);
     if (*normal_cmd) {
       const NormalForm form = to_normal_form(read_minibex_file(normal_file));
       std::cout << to_minibex(form.system, "normal form of " + normal_file);

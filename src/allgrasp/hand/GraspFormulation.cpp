@@ -206,3 +206,27 @@ GraspResidual grasp_residual(const HandModel& hand, const Grasp& grasp,
 }
 
 }  // namespace allgrasp
+
+namespace allgrasp {
+
+HandConfiguration decode_configuration(const GraspFormulation& f, const Box& box) {
+  HandConfiguration c;
+  for (const auto& v : f.fingers) {
+    std::array<double, 4> phi{};
+    for (int i = 0; i < 4; ++i) phi[i] = std::atan2(box[v.sine[i]].mid(), box[v.cosine[i]].mid());
+    c.joints.push_back(phi);
+  }
+  Eigen::Vector3d o1, o2, o0;
+  for (int k = 0; k < 3; ++k) {
+    o1[k] = box[f.o1[k]].mid();
+    o2[k] = box[f.o2[k]].mid();
+    o0[k] = box[f.origin[k]].mid() * f.length_scale;
+  }
+  o1.normalize();
+  o2 = (o2 - o2.dot(o1) * o1).normalized();
+  c.object_pose.topLeftCorner<3, 3>() << o1, o2, o1.cross(o2);
+  c.object_pose.topRightCorner<3, 1>() = o0;
+  return c;
+}
+
+}  // namespace allgrasp

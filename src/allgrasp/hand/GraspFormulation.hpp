@@ -59,3 +59,11 @@ GraspResidual grasp_residual(const HandModel& hand, const Grasp& grasp,
                              const HandConfiguration& configuration);
 
 }  // namespace allgrasp
+
+namespace allgrasp {
+
+// The configuration at the centre of a solution box: angles by atan2 of the cosine and sine
+// intervals' midpoints, the object frame re-orthonormalised (o3 = o1 x o2), lengths in metres.
+HandConfiguration decode_configuration(const GraspFormulation& formulation, const Box& box);
+
+}  // namespace allgrasp

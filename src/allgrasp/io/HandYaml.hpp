@@ -1,0 +1,30 @@
+// Reading hand and grasp files (YAML, design.md section 4) into HandModel and Grasp.
+//
+// Values in the models are in metres and radians whatever the file's `units`. Every problem
+// in a file is an InputError whose `where` is "file: field path" (e.g.
+// "hand.yaml: fingers[2].limits[1]") or "file:line" for YAML syntax errors.
+#pragma once
+
+#include <string>
+
+#include "allgrasp/hand/HandModel.hpp"
+
+namespace allgrasp {
+
+// Reads the hand file at `path`; InputError(path, "cannot open the file") when unreadable.
+HandModel read_hand_yaml(const std::string& path);
+// Parses hand YAML `text`; `file` names it in errors and is stored in HandModel::file.
+HandModel parse_hand_yaml(const std::string& text, const std::string& file);
+
+// Reads the grasp file at `path`. Grasp::hand is the `hand:` path resolved against the folder
+// of the grasp file ("" when the file has no `hand:`).
+Grasp read_grasp_yaml(const std::string& path);
+// Parses grasp YAML `text`; `hand:` is resolved against the folder of `file`.
+Grasp parse_grasp_yaml(const std::string& text, const std::string& file);
+
+// Checks a grasp against a hand: every contact's finger is a finger of the hand, no finger
+// has two contacts, every coupling of the grasp names a finger of the hand used by the grasp,
+// with joints in 1..4 and first != second. Throws InputError naming the grasp file and field.
+void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand);
+
+}  // namespace allgrasp

@@ -1,0 +1,58 @@
+// The MA-I reference grasps (../shared/data/ma1) against their planted configurations: the
+// formulation's conventions must agree with the data's forward kinematics.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/HandYaml.hpp"
+
+namespace allgrasp {
+namespace {
+
+const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
+
+HandConfiguration read_plant(const std::string& path, const Grasp& grasp) {
+  const auto j = nlohmann::json::parse(std::ifstream(path));
+  HandConfiguration c;
+  for (const auto& contact : grasp.contacts) {
+    std::array<double, 4> phi{};
+    for (int i = 0; i < 4; ++i)
+      phi[i] = j["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
+    c.joints.push_back(phi);
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k)
+      c.object_pose(r, k) = j["object_pose"][r][k].get<double>() * (k == 3 && r < 3 ? 1e-3 : 1.0);
+  return c;
+}
+
+class Ma1Planted : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Ma1Planted, PlantSatisfiesTheFormulation) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
+  const std::string name = GetParam();
+  const Grasp grasp = read_grasp_yaml(kData + "/" + name + ".yaml");
+  const HandModel hand = read_hand_yaml(grasp.hand);
+  check_grasp_against_hand(grasp, hand);
+  const HandConfiguration plant = read_plant(kData + "/" + name + ".plant.json", grasp);
+  const GraspResidual residual = grasp_residual(hand, grasp, plant);
+  EXPECT_LT(residual.distance, 1e-9) << "metres";
+  EXPECT_LT(residual.normal_angle, 1e-7) << "radians";
+  const GraspFormulation f = formulate_grasp(hand, grasp);
+  EXPECT_EQ(f.expected_dimension, name == std::string("grasp-points") ? 0 : 1);
+  const std::vector<double> x = configuration_point(f, hand, plant);
+  EXPECT_TRUE(f.system.domain().contains(x));
+  for (std::size_t c = 0; c < f.system.constraints().size(); ++c) {
+    const Constraint& k = f.system.constraints()[c];
+    EXPECT_TRUE(k.may_hold(k.polynomial.evaluate(x) + Interval(-1e-9, 1e-9)))
+        << "constraint " << c << " = " << k.polynomial.evaluate(x);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Grasps, Ma1Planted, ::testing::Values("grasp-points", "grasp-curve"));
+
+}  // namespace
+}  // namespace allgrasp
