@@ -342,3 +342,17 @@ TEST_F(Cli, NormalFormOfBadFile) {
 }
 
 }  // namespace
+
+// A solution box with subnormal bounds (x * 1e-300 = 0 pins x to [-5e-324, 5e-324]) is written
+// as JSON numbers that enclose it (this once crashed the writer: std::stod refuses subnormals).
+TEST_F(Cli, SubnormalBoundsAreWritten) {
+  const Outcome r =
+      solve(write("tiny.mbx", "Variables\n  x in [-1, 1];\nConstraints\n  x*1e-300 = 0;\nend\n"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j.at("solutions").size(), 1u) << r.out;
+  const auto [lo, hi] = bounds(j["solutions"][0]["box"]["x"]);
+  EXPECT_LE(lo, 0.0);
+  EXPECT_GE(hi, 0.0);
+  EXPECT_LT(hi - lo, 1e-300);
+}

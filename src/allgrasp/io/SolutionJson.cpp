@@ -1,5 +1,7 @@
 #include "allgrasp/io/SolutionJson.hpp"
 
+#include <cstdlib>
+
 #include "allgrasp/interval/DecimalConversion.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 
@@ -10,7 +12,9 @@ namespace {
 // A JSON number that, read back as a double with round-to-nearest, is on the right side.
 nlohmann::json bound(double x, bool lower) {
   if (std::isinf(x)) return x > 0 ? "oo" : "-oo";
-  const double text_value = std::stod(lower ? format_lower_bound(x) : format_upper_bound(x));
+  const std::string text = lower ? format_lower_bound(x) : format_upper_bound(x);
+  // strtod, not stod: stod throws on subnormal results.
+  const double text_value = std::strtod(text.c_str(), nullptr);
   // Directed text reads back exactly under directed rounding; under round-to-nearest it may
   // land one ulp inside, so step outward where it did.
   if (lower && text_value > x) return std::nextafter(x, -HUGE_VAL);
