@@ -24,6 +24,15 @@ double relative_width(const Box& box, std::size_t count) {
   return w;
 }
 
+// The box grown by its own width and a relative margin on each side.
+Box inflated(Box box) {
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const double grow = box[i].width() + 1e-13 * (1 + box[i].magnitude());
+    box[i] = Interval(box[i].lo() - grow, box[i].hi() + grow);
+  }
+  return box;
+}
+
 Box head(const Box& box, std::size_t count) {
   return Box(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(count)));
 }
@@ -50,7 +59,8 @@ class Search {
                          "unbounded domain " + initial[i].to_string() +
                              " that the constraints do not bound; give it a finite domain");
     BoxQueue queue;
-    queue.push(std::move(initial));
+    if (!initial.is_empty()) queue.push(std::move(initial));
+    double last_report = 0;
     auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
@@ -63,7 +73,8 @@ class Search {
       Box box = *queue.pop();
       ++statistics_.boxes_processed;
       process(box, queue);
-      if (options_.progress && statistics_.boxes_processed % 256 == 0) {
+      if (options_.progress && elapsed() - last_report > 0.25) {
+        last_report = elapsed();
         statistics_.open_boxes = static_cast<long>(queue.size());
         statistics_.seconds = elapsed();
         fill_lp_statistics();
@@ -145,9 +156,15 @@ class Search {
     // Every region proven to hold one solution lets boxes inside it go, also when the
     // solution was known from another region.
     regions_.push_back(certificate->region);
-    for (const auto& other : certificates_)
+    for (const auto& other : certificates_) {
       if (other.region.contains(e) || certificate->region.contains(other.enclosure))
         return;  // known
+      // Two tight enclosures of one root can each stick out of the other's region: a
+      // region around both, proven to hold one solution, shows they are the same.
+      if (e.intersects(other.enclosure) &&
+          krawczyk_.apply(inflated(hull(e, other.enclosure))).unique)
+        return;
+    }
     certificates_.push_back(*certificate);
   }
 
