@@ -15,6 +15,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 
 # Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
@@ -28,7 +29,8 @@ list(FILTER ALLGRASP_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
 target_include_directories(allgrasp_core PUBLIC src)
 target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
-target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
+                      Threads::Threads)
 
 add_executable(allgrasp src/allgrasp/app/main.cpp)
 target_compile_options(allgrasp PRIVATE ${ALLGRASP_WARNINGS})

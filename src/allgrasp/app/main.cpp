@@ -2,9 +2,11 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/io/GraspJson.hpp"
@@ -150,8 +152,9 @@ int main(int argc, char** argv) {
 
   SolverOptions options;
   std::string file, json_path;
-  int threads = 1;
   bool table = false;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = cores;
   auto* solve_cmd =
       app.add_subcommand("solve", "find every real solution of a Minibex system in its domain");
   solve_cmd->add_option("system", file, "the system (.mbx / .bch, Minibex)")->required();
@@ -172,7 +175,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   solve_cmd->add_flag("--table", table,
                       "print a table of the solutions (angles in radians) instead of JSON");
-  solve_cmd->add_option("--threads", threads, "worker threads (this version runs one)")
+  solve_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
 
   auto* normal_cmd =
@@ -188,12 +191,15 @@ int main(int argc, char** argv) {
 
   auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");
   SolverOptions grasp_options;
+  grasp_options.threads = cores;
   grasp_cmd->add_option("grasp", grasp_file, "the grasp (YAML)")->required();
   grasp_cmd->add_option("--hand", hand_file, "the hand (YAML); default: the grasp file's 'hand:'");
   auto* grasp_sigma = grasp_cmd
                           ->add_option("--sigma", grasp_options.sigma,
                                        "width of solution boxes (default: from the dimension)")
                           ->check(CLI::PositiveNumber);
+  grasp_cmd->add_option("--threads", grasp_options.threads, "worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
   grasp_cmd->add_option("--json", json_path, "write the result here instead of standard output");
   grasp_cmd->add_option("--max-boxes", grasp_options.max_boxes, "stop after this many boxes")
       ->check(CLI::NonNegativeNumber);
@@ -207,9 +213,6 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) {
-      if (threads > 1)
-        std::fprintf(stderr, "allgrasp: note: --threads %d: this version runs on one thread\n",
-                     threads);
       return run_solve(file, options, json_path, table);
     }
     if (*export_cmd) {

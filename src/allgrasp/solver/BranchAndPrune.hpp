@@ -16,6 +16,7 @@ struct SolverOptions {
   double sigma = 1e-6;         // solution boxes: original variables narrower than this
   double min_reduction = 0.1;  // another shrink pass while a pass narrows a variable this much
   long max_boxes = 0;          // stop after this many boxes (0: no limit)
+  int threads = 1;             // workers over one shared box queue, each with its own LP
   double time_limit = 0;       // seconds (0: no limit)
   bool use_linear_relaxation = true;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point

@@ -1,0 +1,64 @@
+// Several workers over one queue must return what one worker returns (up to order): the same
+// certified solutions, the same count, and a stopped search must still account for every box.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/system/MinibexReader.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+
+namespace allgrasp {
+namespace {
+
+std::vector<std::vector<double>> centres(const SolveResult& r) {
+  std::vector<std::vector<double>> c;
+  for (const auto& s : r.solutions) c.push_back(s.box.midpoint());
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+void expect_same_solutions(const std::string& file) {
+  const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
+  SolverOptions one, many;
+  many.threads = 3;  // more workers than cores: contention on the queue is exercised too
+  const SolveResult a = solve(lifted, one), b = solve(lifted, many);
+  ASSERT_EQ(a.status, SolveStatus::kComplete);
+  ASSERT_EQ(b.status, SolveStatus::kComplete);
+  ASSERT_EQ(a.solutions.size(), b.solutions.size()) << file;
+  const auto ca = centres(a), cb = centres(b);
+  for (std::size_t i = 0; i < ca.size(); ++i)
+    for (std::size_t k = 0; k < ca[i].size(); ++k) EXPECT_NEAR(ca[i][k], cb[i][k], 1e-9) << file;
+  for (const auto& s : b.solutions) EXPECT_TRUE(s.certified) << file;
+}
+
+TEST(Threads, SameSolutionsAsOneWorker) {
+  expect_same_solutions(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx");
+  expect_same_solutions(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/cyclohexane.mbx");
+  expect_same_solutions(std::string(ALLGRASP_SOURCE_DIR) + "/examples/planar-2r-ik.mbx");
+}
+
+TEST(Threads, StoppedSearchKeepsEveryOpenBox) {
+  const LiftedSystem lifted = lift(to_normal_form(
+      read_minibex_file(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx")));
+  SolverOptions options;
+  options.threads = 2;
+  options.max_boxes = 5;
+  const SolveResult r = solve(lifted, options);
+  EXPECT_EQ(r.status, SolveStatus::kStopped);
+  EXPECT_FALSE(r.open_boxes.empty());
+  // Every solution of the complete run lies in a solution box or an open box of the stopped one.
+  const SolveResult full = solve(lifted, SolverOptions{});
+  for (const auto& s : full.solutions) {
+    const auto p = s.box.midpoint();
+    bool covered = false;
+    for (const auto& b : r.open_boxes) covered = covered || b.contains(p);
+    for (const auto& b : r.solutions) covered = covered || b.box.intersects(s.box);
+    EXPECT_TRUE(covered);
+  }
+}
+
+}  // namespace
+}  // namespace allgrasp
