@@ -3,7 +3,7 @@
 // LPs per box and seconds, next to the expected count when one is known. Expected counts
 // come from a line "// expected-solutions: N" in the file, or from --expect NAME=N.
 //
-//   bench_systems [--time-limit T] [--expect Kin1.bch=16 ...] FILE_OR_FOLDER...
+//   bench_systems [--time-limit T] [--threads N] [--expect Kin1.bch=16 ...] FILE_OR_FOLDER...
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -39,11 +39,14 @@ std::string expected_in_file(const fs::path& path) {
 
 int main(int argc, char** argv) {
   double time_limit = 300;
+  int threads = 1;
   std::map<std::string, std::string> expected;
   std::vector<fs::path> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--time-limit" && i + 1 < argc) {
+    if (a == "--threads" && i + 1 < argc) {
+      threads = std::stoi(argv[++i]);
+    } else if (a == "--time-limit" && i + 1 < argc) {
       time_limit = std::stod(argv[++i]);
     } else if (a == "--expect" && i + 1 < argc) {
       const std::string e = argv[++i];
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
       const LiftedSystem lifted = lift(form);
       SolverOptions options;
       options.time_limit = time_limit;
+      options.threads = threads;
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });
