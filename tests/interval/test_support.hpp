@@ -18,18 +18,20 @@
 
 #include "allgrasp/interval/Interval.hpp"
 
+#include "allgrasp/interval/Rounding.hpp"
+
 namespace allgrasp::test {
 
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-inline constexpr double kMax = std::numeric_limits<double>::max();
+using rounding::kMax;
+inline constexpr double kInf = rounding::kInfinity;
 inline constexpr double kMinNormal = std::numeric_limits<double>::min();
 inline constexpr double kDenormMin = std::numeric_limits<double>::denorm_min();
 // From this magnitude on the error-free transformations are exact, so results must be the
 // correctly rounded bounds; below it they may be one ulp wider.
 inline constexpr double kTightFloor = 0x1p-960;
 
-inline double next_up(double x) { return std::nextafter(x, kInf); }
-inline double next_down(double x) { return std::nextafter(x, -kInf); }
+using rounding::next_down;
+using rounding::next_up;
 // x moved k ulps (k may be negative).
 inline double step(double x, int k) {
   for (; k > 0; --k) x = next_up(x);
