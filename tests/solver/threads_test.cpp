@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "allgrasp/solver/BranchAndPrune.hpp"
@@ -16,8 +17,13 @@ namespace {
 std::vector<std::vector<double>> centres(const SolveResult& r) {
   std::vector<std::vector<double>> c;
   for (const auto& s : r.solutions) c.push_back(s.box.midpoint());
-  std::sort(c.begin(), c.end());
   return c;
+}
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::fabs(a[k] - b[k]));
+  return d;
 }
 
 void expect_same_solutions(const std::string& file) {
@@ -28,9 +34,17 @@ void expect_same_solutions(const std::string& file) {
   ASSERT_EQ(a.status, SolveStatus::kComplete);
   ASSERT_EQ(b.status, SolveStatus::kComplete);
   ASSERT_EQ(a.solutions.size(), b.solutions.size()) << file;
+  // One to one: every solution of one worker has exactly one counterpart among many workers'
+  // (order differs, and solutions can share coordinates, so match by distance).
   const auto ca = centres(a), cb = centres(b);
-  for (std::size_t i = 0; i < ca.size(); ++i)
-    for (std::size_t k = 0; k < ca[i].size(); ++k) EXPECT_NEAR(ca[i][k], cb[i][k], 1e-9) << file;
+  std::vector<char> used(cb.size(), 0);
+  for (const auto& p : ca) {
+    int match = -1;
+    for (std::size_t j = 0; j < cb.size(); ++j)
+      if (!used[j] && distance(p, cb[j]) < 1e-9) match = static_cast<int>(j);
+    ASSERT_GE(match, 0) << file << ": a solution of one worker is missing with several";
+    used[match] = 1;
+  }
   for (const auto& s : b.solutions) EXPECT_TRUE(s.certified) << file;
 }
 
