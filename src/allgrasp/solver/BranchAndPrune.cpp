@@ -316,6 +316,9 @@ class Worker {
 }  // namespace
 
 SolveResult solve(const LiftedSystem& system, const SolverOptions& options) {
+  // Without constraints every box is a solution set: the cover at sigma would never end.
+  if (system.form.system.constraints().empty())
+    throw InputError("", "the system has no constraints (every point of the domain solves it)");
   Box initial = system.initial_box();
   PropagationContractor(system).contract(initial);
   for (std::size_t i = 0; i < system.original_count && !initial.is_empty(); ++i)
