@@ -24,6 +24,12 @@ namespace {
 
 using namespace allgrasp;
 
+// The running progress line on a terminal (overwritten in place).
+void print_progress(const SolverStatistics& s) {
+  std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
+               s.open_boxes, s.solutions, s.seconds);
+}
+
 void write_output(const std::string& path, const std::string& text) {
   if (path.empty()) {
     std::cout << text;
@@ -75,11 +81,7 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
   const bool terminal = isatty(STDERR_FILENO);
-  if (terminal)
-    options.progress = [](const SolverStatistics& s) {
-      std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
-                   s.open_boxes, s.solutions, s.seconds);
-    };
+  if (terminal) options.progress = print_progress;
   const SolveResult result = [&] {
     try {
       return solve(lifted, options);
@@ -127,11 +129,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
-  if (isatty(STDERR_FILENO))
-    options.progress = [](const SolverStatistics& s) {
-      std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
-                   s.open_boxes, s.solutions, s.seconds);
-    };
+  if (isatty(STDERR_FILENO)) options.progress = print_progress;
   const SolveResult result = solve(lifted, options);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
   write_output(json_path, json.dump(1) + "\n");
