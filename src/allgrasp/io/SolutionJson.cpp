@@ -1,30 +1,21 @@
 #include "allgrasp/io/SolutionJson.hpp"
 
-#include <cstdlib>
+#include <cmath>
 
-#include "allgrasp/interval/DecimalConversion.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 
 namespace allgrasp {
 
 namespace {
 
-// A JSON number that, read back as a double with round-to-nearest, is on the right side.
-nlohmann::json bound(double x, bool lower) {
+// The bound itself: the JSON writer prints the shortest decimal that reads back to this very
+// double, so a reader gets the exact bound; infinities, which JSON lacks, as strings.
+nlohmann::json bound(double x) {
   if (std::isinf(x)) return x > 0 ? "oo" : "-oo";
-  const std::string text = lower ? format_lower_bound(x) : format_upper_bound(x);
-  // strtod, not stod: stod throws on subnormal results.
-  const double text_value = std::strtod(text.c_str(), nullptr);
-  // Directed text reads back exactly under directed rounding; under round-to-nearest it may
-  // land one ulp inside, so step outward where it did.
-  if (lower && text_value > x) return std::nextafter(x, -HUGE_VAL);
-  if (!lower && text_value < x) return std::nextafter(x, HUGE_VAL);
   return x;
 }
 
-nlohmann::json interval_json(const Interval& x) {
-  return {bound(x.lo(), true), bound(x.hi(), false)};
-}
+nlohmann::json interval_json(const Interval& x) { return {bound(x.lo()), bound(x.hi())}; }
 
 nlohmann::json box_json(const PolynomialSystem& system, const Box& box, std::size_t count) {
   nlohmann::json out = nlohmann::json::object();

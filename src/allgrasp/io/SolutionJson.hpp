@@ -10,7 +10,7 @@ namespace allgrasp {
 
 // {"status", "variables", "solutions": [{"box": {name: [lo, hi]}, "angles": {t: [lo, hi]},
 //  "certified"}], "open_boxes", "stats"}; bounds are written so that they enclose the box
-// (JSON numbers are decimal: lower bounds rounded down, upper bounds up).
+// (each bound is the box's own double, written so that it reads back exactly).
 nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& result);
 
 }  // namespace allgrasp
