@@ -215,7 +215,7 @@ class Worker {
       : system_(system),
         options_(options),
         propagation_(system),
-        relaxation_(system, {options.rigorous_bounds, 0.0}),
+        relaxation_(system, {options.rigorous_bounds}),
         krawczyk_(krawczyk),
         domain_(system.form.system.domain()),
         shared_(shared) {}
@@ -243,7 +243,7 @@ class Worker {
         relaxation_.contract(box);
         if (box.is_empty()) return;
       }
-      if (krawczyk_.applies() && relative_width(box, system_.form_count) < 0.05) {
+      if (krawczyk_small_enough(box)) {
         const auto k = krawczyk_.apply(head(box, system_.form_count));
         if (k.image.is_empty()) {
           box.set_empty();
@@ -262,10 +262,10 @@ class Worker {
   }
 
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
-  bool certifiable(const Box& box) const {
-    return options_.certify && krawczyk_.applies() &&
-           relative_width(box, system_.form_count) < kCertifyWidth;
+  bool krawczyk_small_enough(const Box& box) const {
+    return krawczyk_.applies() && relative_width(box, system_.form_count) < kKrawczykWidth;
   }
+  bool certifiable(const Box& box) const { return options_.certify && krawczyk_small_enough(box); }
 
   // A solution of the equations proven unique in its region; recorded if it also satisfies
   // the inequalities and lies in the domain.
@@ -301,8 +301,8 @@ class Worker {
     shared_.push_halves(std::move(left), std::move(right));
   }
 
-  // Relative width below which Newton and Krawczyk are tried.
-  static constexpr double kCertifyWidth = 0.05;
+  // Relative width below which Krawczyk contraction, Newton and certification are tried.
+  static constexpr double kKrawczykWidth = 0.05;
 
   const LiftedSystem& system_;
   const SolverOptions& options_;

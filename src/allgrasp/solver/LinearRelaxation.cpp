@@ -137,7 +137,7 @@ void LinearRelaxationContractor::contract(Box& box) {
   };
   for (int k = 0; k < count; ++k) {
     for (int direction : {1, -1}) {
-      if (box[k].width() <= options_.skip_width) break;
+      if (box[k].width() == 0) break;  // a point cannot shrink
       if (direction > 0 ? at_lower[k] : at_upper[k]) continue;
       if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
       lp_->setObjectiveCoefficient(k, direction);

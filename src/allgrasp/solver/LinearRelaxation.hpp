@@ -30,8 +30,6 @@ class LinearRelaxationContractor : public Contractor {
   struct Options {
     // Tests only: take CLP's optimum as the bound, as a naive solver would. Unsound.
     bool rigorous = true;
-    // Variables narrower than this are not shrunk.
-    double skip_width = 0.0;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
