@@ -73,22 +73,26 @@ std::string solution_table(const PolynomialSystem& system, const SolveResult& re
   return out;
 }
 
+// solve(), with the input errors it raises (no constraints, an unbounded variable) naming the
+// file they come from.
+SolveResult solve_input(const std::string& file, const LiftedSystem& lifted,
+                        const SolverOptions& options) {
+  try {
+    return solve(lifted, options);
+  } catch (const InputError& e) {
+    throw InputError(e.where().empty() ? file : file + ": " + e.where(), e.problem());
+  }
+}
+
 int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path,
               bool table) {
   const PolynomialSystem system = read_minibex_file(file);
-  if (system.constraints().empty()) throw InputError(file, "the system has no constraints");
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
-  const SolveResult result = [&] {
-    try {
-      return solve(lifted, options);
-    } catch (const InputError& e) {
-      throw InputError(file + ": " + e.where(), e.problem());  // name the file too
-    }
-  }();
+  const SolveResult result = solve_input(file, lifted, options);
   const auto json = solution_json(form.system, result);
   if (table) {
     std::cout << solution_table(form.system, result);
@@ -130,7 +134,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
-  const SolveResult result = solve(lifted, options);
+  const SolveResult result = solve_input(grasp_file, lifted, options);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
   write_output(json_path, json.dump(1) + "\n");
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
