@@ -3,9 +3,11 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
@@ -109,6 +111,39 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   return 0;
 }
 
+// One row per configuration: the joint angles of each finger (in the grasp file's angle unit)
+// and the object origin in the palm frame (its length unit), from the grasp JSON.
+std::string grasp_table(const nlohmann::json& result) {
+  std::ostringstream out;
+  const std::string angle = result["units"]["angle"], length = result["units"]["length"];
+  const auto& solutions = result["solutions"];
+  out << solutions.size() << " configuration" << (solutions.size() == 1 ? "" : "s") << " ("
+      << result["status"].get<std::string>() << "), joints in " << angle << ", object origin in "
+      << length << "\n";
+  int k = 0;
+  for (const auto& s : solutions) {
+    char head[64];
+    std::snprintf(head, sizeof head, "#%-3d %-11s", ++k,
+                  s["certified"] ? "certified" : "uncertified");
+    out << head;
+    for (const auto& [finger, joints] : s["joints"].items()) {
+      out << " " << finger << " [";
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%s%8.3f", i ? " " : "", joints[i].get<double>());
+        out << v;
+      }
+      out << "]";
+    }
+    char origin[96];
+    const auto& T = s["object_pose"];
+    std::snprintf(origin, sizeof origin, "  o0 [%8.3f %8.3f %8.3f]", T[0][3].get<double>(),
+                  T[1][3].get<double>(), T[2][3].get<double>());
+    out << origin << "\n";
+  }
+  return out.str();
+}
+
 struct GraspProblem {
   HandModel hand;
   Grasp grasp;
@@ -126,17 +161,21 @@ GraspProblem load_grasp_problem(const std::string& grasp_file, const std::string
 }
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
-              bool sigma_given, const std::string& json_path) {
+              bool sigma_given, const std::string& json_path, bool table) {
   const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
+  // Newton reaches grasp solutions from wide boxes (measured on MA-I: solutions appear
+  // within the first hundred boxes instead of never in 1500), so try Krawczyk on every box.
+  options.krawczyk_width = INFINITY;
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
   const SolveResult result = solve_input(grasp_file, lifted, options);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
-  write_output(json_path, json.dump(1) + "\n");
+  if (table) std::cout << grasp_table(json);
+  if (!table || !json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
                grasp_file.c_str(), result.status == SolveStatus::kComplete ? "complete" : "stopped",
                f.expected_dimension, result.solutions.size(), result.statistics.boxes_processed,
@@ -203,6 +242,9 @@ int main(int argc, char** argv) {
   grasp_cmd->add_option("--threads", grasp_options.threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   grasp_cmd->add_option("--json", json_path, "write the result here instead of standard output");
+  bool grasp_table_flag = false;
+  grasp_cmd->add_flag("--table", grasp_table_flag,
+                      "print a table of the configurations instead of JSON (JSON still to --json)");
   grasp_cmd->add_option("--max-boxes", grasp_options.max_boxes, "stop after this many boxes")
       ->check(CLI::NonNegativeNumber);
   grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
@@ -227,7 +269,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*grasp_cmd)
-      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path);
+      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path,
+                       grasp_table_flag);
     if (*normal_cmd) {
       const NormalForm form = to_normal_form(read_minibex_file(normal_file));
       std::cout << to_minibex(form.system, "normal form of " + normal_file);

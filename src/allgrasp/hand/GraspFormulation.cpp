@@ -35,28 +35,6 @@ Vector frame_times(const Vector& a, const Vector& b, const Vector& c, const Eige
          scaled(Polynomial(Interval(w.z()) * scale), c);
 }
 
-class Builder {
- public:
-  explicit Builder(GraspFormulation& f) : f_(f) {}
-  std::array<int, 3> unit_vector(const std::string& name) {
-    std::array<int, 3> index{};
-    for (int k = 0; k < 3; ++k)
-      index[k] = f_.system.add_variable(
-          {name + "_" + "xyz"[k], Interval(-1.0, 1.0), VariableRole::kOriginal});
-    equal(dot(variable_vector(index), variable_vector(index)), Polynomial(Interval(1.0)));
-    return index;
-  }
-  void equal(const Polynomial& a, const Polynomial& b) {
-    f_.system.add_constraint({a - b, Relation::kEqual, 0});
-  }
-  void equal(const Vector& a, const Vector& b) {
-    for (int k = 0; k < 3; ++k) equal(a[k], b[k]);
-  }
-
- private:
-  GraspFormulation& f_;
-};
-
 Eigen::Vector3d rotate(const Eigen::Vector3d& v, const Eigen::Vector3d& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis.normalized()) * v;
 }
@@ -65,88 +43,193 @@ Eigen::Vector3d rotate(const Eigen::Vector3d& v, const Eigen::Vector3d& axis, do
 
 GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   GraspFormulation f;
-  Builder b(f);
+  PolynomialSystem& system = f.system;
   f.length_scale = hand.reach();
   const Interval inverse_scale = Interval(1.0) / Interval(f.length_scale);
+  auto add = [&](const std::string& name, const Interval& domain, VariableRole role) {
+    return system.add_variable({name, domain, role});
+  };
+  auto add_vector = [&](const std::string& name, const Interval& domain, VariableRole role) {
+    std::array<int, 3> index{};
+    for (int k = 0; k < 3; ++k) index[k] = add(name + "_" + "xyz"[k], domain, role);
+    return index;
+  };
+  auto equal = [&](const Polynomial& a, const Polynomial& b) {
+    system.add_constraint({a - b, Relation::kEqual, 0});
+  };
+  auto equal_vectors = [&](const Vector& a, const Vector& b) {
+    for (int k = 0; k < 3; ++k) equal(a[k], b[k]);
+  };
+  auto var = [](int i) { return Polynomial::variable(i); };
+  // An auxiliary vector equal to `definition`, its domain the definition's range.
+  auto define_vector = [&](const std::string& name, const Vector& definition) {
+    std::array<int, 3> index{};
+    for (int k = 0; k < 3; ++k) {
+      index[k] = add(name + "_" + "xyz"[k], definition[k].evaluate(system.domain()),
+                     VariableRole::kAuxiliary);
+      equal(var(index[k]), definition[k]);
+    }
+    return index;
+  };
+  auto constant = [](const Interval& c) { return Polynomial(c); };
 
-  // Object frame: o1, o2 unit and orthogonal, o3 = o1 x o2; origin bounded by the reach.
-  f.o1 = b.unit_vector("o1");
-  f.o2 = b.unit_vector("o2");
-  const Vector o1 = variable_vector(f.o1), o2 = variable_vector(f.o2), o3 = cross(o1, o2);
-  b.equal(dot(o1, o2), Polynomial());
+  // Original variables first (the solver judges solution boxes and splits on them): the object
+  // frame o1, o2, its origin o0 (within the reach), and each finger's joint cosines and sines.
+  f.o1 = add_vector("o1", Interval(-1.0, 1.0), VariableRole::kOriginal);
+  f.o2 = add_vector("o2", Interval(-1.0, 1.0), VariableRole::kOriginal);
   double nearest = INFINITY;
   for (const auto& c : grasp.contacts) nearest = std::min(nearest, c.point.norm());
   // Each contact x_j = o0 + O x^_j lies within reach, so |o0| <= reach + |x^_j| for every j.
   const double origin_bound = ((Interval(f.length_scale) + Interval(nearest)) * inverse_scale).hi();
-  for (int k = 0; k < 3; ++k)
-    f.origin[k] =
-        f.system.add_variable({std::string("o0_") + "xyz"[k], Interval(-origin_bound, origin_bound),
-                               VariableRole::kOriginal});
-  const Vector o0 = variable_vector(f.origin);
+  f.origin = add_vector("o0", Interval(-origin_bound, origin_bound), VariableRole::kOriginal);
 
   std::vector<Coupling> couplings = hand.couplings;
   couplings.insert(couplings.end(), grasp.couplings.begin(), grasp.couplings.end());
-
+  int coupled = 0;
   for (const auto& contact : grasp.contacts) {
     FingerVariables v;
     v.finger = hand.find(contact.finger);
     const FingerModel& m = hand.fingers[v.finger];
-    const std::string& n = m.name;
-    v.r2 = b.unit_vector(n + "_r2");
-    v.p2 = b.unit_vector(n + "_p2");
-    v.p3 = b.unit_vector(n + "_p3");
-    v.p4 = b.unit_vector(n + "_p4");
+    // Joint i shares the variables of `partner[i]` (a union of the couplings on this finger).
+    std::array<int, 4> partner{0, 1, 2, 3};
+    auto root = [&](int i) {
+      while (partner[i] != i) i = partner[i];
+      return i;
+    };
+    for (const auto& k : couplings) {
+      if (k.finger != m.name) continue;
+      const int a = root(k.first - 1), b = root(k.second - 1);
+      if (a != b) ++coupled;
+      partner[std::max(a, b)] = std::min(a, b);
+    }
     for (int i = 0; i < 4; ++i) {
-      const std::string k = std::to_string(i + 1);
-      v.cosine[i] =
-          f.system.add_variable({n + "_c" + k, Interval(-1.0, 1.0), VariableRole::kOriginal});
-      v.sine[i] =
-          f.system.add_variable({n + "_s" + k, Interval(-1.0, 1.0), VariableRole::kOriginal});
-      const Polynomial c = Polynomial::variable(v.cosine[i]), s = Polynomial::variable(v.sine[i]);
-      b.equal(c * c + s * s, Polynomial(Interval(1.0)));
-      add_arc_limits(f.system, v.cosine[i], v.sine[i], m.limits[i]);
+      const int r = root(i);
+      if (r == i) {
+        const std::string k = std::to_string(i + 1);
+        v.cosine[i] = add(m.name + "_c" + k, Interval(-1.0, 1.0), VariableRole::kOriginal);
+        v.sine[i] = add(m.name + "_s" + k, Interval(-1.0, 1.0), VariableRole::kOriginal);
+        equal(var(v.cosine[i]) * var(v.cosine[i]) + var(v.sine[i]) * var(v.sine[i]),
+              constant(Interval(1.0)));
+      } else {
+        v.cosine[i] = v.cosine[r];
+        v.sine[i] = v.sine[r];
+      }
+      add_arc_limits(system, v.cosine[i], v.sine[i], m.limits[i]);
     }
-    const Vector r1 = constant_vector(m.abduction_axis), r0 = constant_vector(m.zero_flexion_axis);
-    const Vector r2 = variable_vector(v.r2), p2 = variable_vector(v.p2), p3 = variable_vector(v.p3),
-                 p4 = variable_vector(v.p4), t4 = cross(r2, p4);
-    auto c = [&](int i) { return Polynomial::variable(v.cosine[i]); };
-    auto s = [&](int i) { return Polynomial::variable(v.sine[i]); };
-    // Frames: r2 orthogonal to r1 (4) and to each p (7).
-    b.equal(dot(r1, r2), Polynomial());
-    for (const Vector* p : {&p2, &p3, &p4}) b.equal(dot(r2, *p), Polynomial());
-    // Joint angles, eqs. (9)-(16).
-    b.equal(c(0), dot(r0, r2));
-    b.equal(scaled(s(0), r1), cross(r0, r2));
-    b.equal(c(1), dot(r1, p2));
-    b.equal(scaled(s(1), r2), cross(r1, p2));
-    b.equal(c(2), dot(p2, p3));
-    b.equal(scaled(s(2), r2), cross(p2, p3));
-    b.equal(c(3), dot(p3, p4));
-    b.equal(scaled(s(3), r2), cross(p3, p4));
-    // Contact position: q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ = o0 + (o1, o2, o3) x^.
-    const Vector fingertip = constant_vector(m.base, inverse_scale) +
-                             scaled(Polynomial(Interval(m.proximal) * inverse_scale), p2) +
-                             scaled(Polynomial(Interval(m.middle) * inverse_scale), p3) +
-                             frame_times(r2, p4, t4, m.tip, inverse_scale);
-    b.equal(fingertip, o0 + frame_times(o1, o2, o3, contact.point, inverse_scale));
-    // Opposed outward normals: (r2, p4, t4) m^ = -(o1, o2, o3) n^.
-    b.equal(frame_times(r2, p4, t4, m.tip_normal) + frame_times(o1, o2, o3, contact.normal),
-            Vector{});
     f.fingers.push_back(v);
-  }
-
-  int coupled = 0;
-  for (const auto& k : couplings) {
-    for (const auto& v : f.fingers) {
-      if (hand.fingers[v.finger].name != k.finger) continue;
-      b.equal(Polynomial::variable(v.cosine[k.first - 1]),
-              Polynomial::variable(v.cosine[k.second - 1]));
-      b.equal(Polynomial::variable(v.sine[k.first - 1]),
-              Polynomial::variable(v.sine[k.second - 1]));
-      ++coupled;
-    }
+    f.object_normals.push_back(contact.normal);
   }
   f.expected_dimension = 6 - static_cast<int>(grasp.contacts.size()) - coupled;
+
+  // Auxiliary variables, each defined by equations (the solver contracts them but neither
+  // splits on them nor minimises them by LP).
+  f.o3 = add_vector("o3", Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+  const Vector o1 = variable_vector(f.o1), o2 = variable_vector(f.o2), o3 = variable_vector(f.o3);
+  const Vector o0 = variable_vector(f.origin);
+  equal(dot(o1, o1), constant(Interval(1.0)));
+  equal(dot(o2, o2), constant(Interval(1.0)));
+  equal(dot(o1, o2), Polynomial());
+  equal_vectors(o3, cross(o1, o2));
+
+  for (std::size_t j = 0; j < grasp.contacts.size(); ++j) {
+    const Contact& contact = grasp.contacts[j];
+    FingerVariables& v = f.fingers[j];
+    const FingerModel& m = hand.fingers[v.finger];
+    const std::string& n = m.name;
+    auto c = [&](int i) { return var(v.cosine[i]); };
+    auto s = [&](int i) { return var(v.sine[i]); };
+    // Absolute flexion angles theta_3 = phi_2 + phi_3, theta_4 = theta_3 + phi_4 (angle sums).
+    for (int k = 0; k < 2; ++k) {
+      const std::string name = std::to_string(k + 3);
+      v.absolute_cosine[k] = add(n + "_a" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+      v.absolute_sine[k] = add(n + "_b" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+      const Polynomial pc = k == 0 ? c(1) : var(v.absolute_cosine[0]);
+      const Polynomial ps = k == 0 ? s(1) : var(v.absolute_sine[0]);
+      equal(var(v.absolute_cosine[k]), pc * c(k + 2) - ps * s(k + 2));
+      equal(var(v.absolute_sine[k]), ps * c(k + 2) + pc * s(k + 2));
+      Interval range = m.limits[1];
+      for (int i = 2; i <= k + 2; ++i) range = range + m.limits[i];
+      add_arc_limits(system, v.absolute_cosine[k], v.absolute_sine[k], range);
+    }
+    const Polynomial c2 = c(1), s2 = s(1), a3 = var(v.absolute_cosine[0]),
+                     b3 = var(v.absolute_sine[0]), a4 = var(v.absolute_cosine[1]),
+                     b4 = var(v.absolute_sine[1]);
+    // In the finger's constant frame: r2 = c1 r0 - s1 e and w = r2 x r1 = c1 e + s1 r0 with
+    // e = r0 x r1; phalanx i points along a_i r1 + b_i w, and t4 = r2 x p4 = a4 w - b4 r1.
+    const Eigen::Vector3d& r1 = m.abduction_axis;
+    const Eigen::Vector3d& r0 = m.zero_flexion_axis;
+    const Eigen::Vector3d e = r0.cross(r1);
+    const Vector r2 = scaled(c(0), constant_vector(r0)) + scaled(-s(0), constant_vector(e));
+    // along_r1 + W w with W an auxiliary variable (defined by `along_w`): then w brings the
+    // two products W c1 and W s1 instead of one per term of W.
+    auto lever = [&](const Vector& along_r1, const Polynomial& along_w, const std::string& name) {
+      const int index = add(name, along_w.evaluate(system.domain()), VariableRole::kAuxiliary);
+      equal(var(index), along_w);
+      const Polynomial W = var(index);
+      return std::pair<int, Vector>(index, along_r1 + scaled(W * c(0), constant_vector(e)) +
+                                               scaled(W * s(0), constant_vector(r0)));
+    };
+    // Contact position: q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ = o0 + (o1, o2, o3) x^.
+    const Interval l2 = Interval(m.proximal) * inverse_scale,
+                   l3 = Interval(m.middle) * inverse_scale;
+    const Interval tx = Interval(m.tip.x()) * inverse_scale,
+                   ty = Interval(m.tip.y()) * inverse_scale,
+                   tz = Interval(m.tip.z()) * inverse_scale;
+    const Polynomial along_r1 =
+        constant(l2) * c2 + constant(l3) * a3 + constant(ty) * a4 - constant(tz) * b4;
+    const Polynomial along_w =
+        constant(l2) * s2 + constant(l3) * b3 + constant(ty) * b4 + constant(tz) * a4;
+    auto [position_lever, fingertip_offset] =
+        lever(scaled(along_r1, constant_vector(r1)), along_w, n + "_W");
+    v.position_lever = position_lever;
+    const Vector fingertip =
+        constant_vector(m.base, inverse_scale) + fingertip_offset + scaled(constant(tx), r2);
+    // The fingertip point as its own (auxiliary) vector, so that the rigidity constraints
+    // between fingertips below can use it.
+    v.fingertip = define_vector(n + "_P", fingertip);
+    equal_vectors(variable_vector(v.fingertip),
+                  o0 + frame_times(o1, o2, o3, contact.point, inverse_scale));
+    // Opposed outward normals: N = (r2, p4, t4) m^ = lambda v, v = -(o1, o2, o3) n^.
+    const Eigen::Vector3d& mh = m.tip_normal;
+    const Polynomial normal_r1 = constant(Interval(mh.y())) * a4 - constant(Interval(mh.z())) * b4;
+    const Polynomial normal_w = constant(Interval(mh.y())) * b4 + constant(Interval(mh.z())) * a4;
+    auto [normal_lever, normal_offset] =
+        lever(scaled(normal_r1, constant_vector(r1)), normal_w, n + "_K");
+    v.normal_lever = normal_lever;
+    const Vector normal = normal_offset + scaled(constant(Interval(mh.x())), r2);
+    v.normal_scale = add(n + "_lambda", Interval(0.0, 2.0), VariableRole::kAuxiliary);
+    v.opposed_normal = add_vector(n + "_v", Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+    const Vector opposed = variable_vector(v.opposed_normal);
+    equal_vectors(opposed,
+                  scaled(constant(Interval(-1.0)), frame_times(o1, o2, o3, contact.normal)));
+    equal_vectors(normal, scaled(var(v.normal_scale), opposed));
+  }
+  // Rigidity, written on the fingers alone: the fingertips of contacts i and j are as far apart
+  // as the contact points on the object, |P_i - P_j|^2 = |x^_i - x^_j|^2. Implied by the
+  // equations above, but there only through o1, o2, o3, whose orthonormality the relaxation
+  // of a wide box barely retains; on the fingers it prunes from the first box. Written as two
+  // inequalities so that the equations stay square (Krawczyk).
+  for (std::size_t i = 0; i < f.fingers.size(); ++i)
+    for (std::size_t j = i + 1; j < f.fingers.size(); ++j) {
+      const Eigen::Vector3d d = grasp.contacts[i].point - grasp.contacts[j].point;
+      Interval distance_squared(0.0);
+      for (int k = 0; k < 3; ++k) distance_squared += sqr(Interval(d[k]) * inverse_scale);
+      const Vector difference =
+          variable_vector(f.fingers[i].fingertip) +
+          scaled(constant(Interval(-1.0)), variable_vector(f.fingers[j].fingertip));
+      f.fingertip_differences.push_back(
+          define_vector("D_" + hand.fingers[f.fingers[i].finger].name + "_" +
+                            hand.fingers[f.fingers[j].finger].name,
+                        difference));
+      const Vector D = variable_vector(f.fingertip_differences.back());
+      // Loosened by 1e-9 (the squared reach as unit): still valid, and a certified enclosure
+      // of a solution, which meets them only to within its width, then passes them too.
+      const Polynomial length_squared = dot(D, D);
+      system.add_constraint({length_squared - constant(Interval(distance_squared.lo() - 1e-9)),
+                             Relation::kGreaterEqual, 0});
+      system.add_constraint({length_squared - constant(Interval(distance_squared.hi() + 1e-9)),
+                             Relation::kLessEqual, 0});
+    }
   return f;
 }
 
@@ -163,26 +246,53 @@ std::vector<double> configuration_point(const GraspFormulation& f, const HandMod
                                         const HandConfiguration& configuration) {
   std::vector<double> x(f.system.size(), 0.0);
   const Eigen::Matrix4d& T = configuration.object_pose;
+  const Eigen::Matrix3d O = T.topLeftCorner<3, 3>();
+  const Eigen::Vector3d o3 = O.col(0).cross(O.col(1));
   for (int k = 0; k < 3; ++k) {
     x[f.o1[k]] = T(k, 0);
     x[f.o2[k]] = T(k, 1);
+    x[f.o3[k]] = o3[k];
     x[f.origin[k]] = T(k, 3) / f.length_scale;
   }
   for (std::size_t j = 0; j < f.fingers.size(); ++j) {
     const FingerVariables& v = f.fingers[j];
+    const FingerModel& m = hand.fingers[v.finger];
     const auto& phi = configuration.joints[j];
-    const FingerFrames fr = finger_frames(hand.fingers[v.finger], phi);
-    for (int k = 0; k < 3; ++k) {
-      x[v.r2[k]] = fr.r2[k];
-      x[v.p2[k]] = fr.p2[k];
-      x[v.p3[k]] = fr.p3[k];
-      x[v.p4[k]] = fr.p4[k];
-    }
-    for (int i = 0; i < 4; ++i) {
+    // A coupled joint takes its partner's variables; write each pair once, from the partner
+    // (the lower joint), so that a configuration breaking a coupling violates the equations.
+    for (int i = 3; i >= 0; --i) {
       x[v.cosine[i]] = std::cos(phi[i]);
       x[v.sine[i]] = std::sin(phi[i]);
     }
+    const double theta3 = phi[1] + phi[2], theta4 = theta3 + phi[3];
+    const double a3 = std::cos(theta3), b3 = std::sin(theta3), a4 = std::cos(theta4),
+                 b4 = std::sin(theta4);
+    x[v.absolute_cosine[0]] = a3;
+    x[v.absolute_sine[0]] = b3;
+    x[v.absolute_cosine[1]] = a4;
+    x[v.absolute_sine[1]] = b4;
+    const double s = 1.0 / f.length_scale;
+    x[v.position_lever] =
+        s * (m.proximal * std::sin(phi[1]) + m.middle * b3 + m.tip.y() * b4 + m.tip.z() * a4);
+    x[v.normal_lever] = m.tip_normal.y() * b4 + m.tip_normal.z() * a4;
+    x[v.normal_scale] = 1.0;
+    const Eigen::Vector3d opposed = -(O * f.object_normals[j]);
+    const FingerFrames fr = finger_frames(m, phi);
+    Eigen::Matrix3d distal;
+    distal << fr.r2, fr.p4, fr.r2.cross(fr.p4);
+    const Eigen::Vector3d tip =
+        (m.base + m.proximal * fr.p2 + m.middle * fr.p3 + distal * m.tip) / f.length_scale;
+    for (int k = 0; k < 3; ++k) {
+      x[v.opposed_normal[k]] = opposed[k];
+      x[v.fingertip[k]] = tip[k];
+    }
   }
+  // The fingertip differences, in the order formulate_grasp adds them.
+  for (std::size_t i = 0, pair = 0; i < f.fingers.size(); ++i)
+    for (std::size_t j = i + 1; j < f.fingers.size(); ++j, ++pair)
+      for (int k = 0; k < 3; ++k)
+        x[f.fingertip_differences[pair][k]] =
+            x[f.fingers[i].fingertip[k]] - x[f.fingers[j].fingertip[k]];
   return x;
 }
 

@@ -1,7 +1,14 @@
-// The polynomial system of a precision grasp (design.md section 2, paper section IV): unit
-// vectors per finger and for the object frame, the contact position and opposed-normal
-// equations, joint angles through cosine and sine variables (paper eqs. 9-16) with exact
-// limits, and couplings. Every equation is linear, square or bilinear (the paper's form).
+// The polynomial system of a precision grasp (design.md section 2, paper section IV), in a
+// compact square form. The paper's unknown unit vectors of each phalanx are not variables here:
+// every phalanx direction lies in the finger's flexion plane, spanned by the abduction axis r1
+// and w = r2 x r1, so p_i = a_i r1 + b_i w with (a_i, b_i) the cosine and sine of the absolute
+// flexion angle, and r2, w are linear in the abduction cosine and sine. The contact position
+// and opposed-normal equations then stay bilinear with a fraction of the paper's variables.
+// Coupled joints share one cosine/sine pair, and the opposed normals are written N = lambda v
+// (v = -O n^, lambda a scalar in [0, 2]): both are unit vectors, so of the three components
+// only two are independent, and lambda (= 1 at every solution) takes up the third. With both,
+// a grasp with isolated solutions gives as many equations as unknowns, which lets Krawczyk's
+// operator contract and certify its solutions. Every equation is linear, square or bilinear.
 #pragma once
 
 #include <array>
@@ -15,14 +22,23 @@ namespace allgrasp {
 // Where each unknown of the formulation lives in the system.
 struct FingerVariables {
   int finger = -1;  // index in the hand
-  std::array<int, 3> r2{}, p2{}, p3{}, p4{};
-  std::array<int, 4> cosine{}, sine{};  // c_{j,i}, s_{j,i} for phi_1 .. phi_4
+  // c_{j,i}, s_{j,i} for phi_1 .. phi_4; a coupled joint has the indices of its partner.
+  std::array<int, 4> cosine{}, sine{};
+  // Auxiliary: cosine and sine of the absolute flexion phi_2 + phi_3 and phi_2 + phi_3 + phi_4,
+  // the fingertip's lever along w (position and normal), lambda and v = -O n^.
+  std::array<int, 2> absolute_cosine{}, absolute_sine{};
+  int position_lever = -1, normal_lever = -1, normal_scale = -1;
+  std::array<int, 3> opposed_normal{};
+  std::array<int, 3> fingertip{};  // the contact point P_j on the fingertip (palm frame)
 };
 
 struct GraspFormulation {
   PolynomialSystem system;
   std::vector<FingerVariables> fingers;  // in the order of the grasp's contacts
   std::array<int, 3> o1{}, o2{}, origin{};
+  std::array<int, 3> o3{};                      // auxiliary: o1 x o2
+  std::vector<Eigen::Vector3d> object_normals;  // n^_j of each contact (defines v = -O n^)
+  std::vector<std::array<int, 3>> fingertip_differences;  // auxiliary: P_i - P_j for i < j
   // Lengths in the system are metres divided by this (the hand's reach), so that positions
   // and unit vectors have comparable ranges.
   double length_scale = 1;

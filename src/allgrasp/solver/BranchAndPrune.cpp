@@ -263,7 +263,7 @@ class Worker {
 
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
   bool krawczyk_small_enough(const Box& box) const {
-    return krawczyk_.applies() && relative_width(box, system_.form_count) < kKrawczykWidth;
+    return krawczyk_.applies() && relative_width(box, system_.form_count) < options_.krawczyk_width;
   }
   bool certifiable(const Box& box) const { return options_.certify && krawczyk_small_enough(box); }
 
@@ -300,9 +300,6 @@ class Worker {
     system_.complete(right);
     shared_.push_halves(std::move(left), std::move(right));
   }
-
-  // Relative width below which Krawczyk contraction, Newton and certification are tried.
-  static constexpr double kKrawczykWidth = 0.05;
 
   const LiftedSystem& system_;
   const SolverOptions& options_;

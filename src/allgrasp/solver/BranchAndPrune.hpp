@@ -21,6 +21,10 @@ struct SolverOptions {
   bool use_linear_relaxation = true;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
+  // Relative width of a box below which Krawczyk contraction, Newton and certification are
+  // tried (square systems). Small by default: on large boxes they seldom pay for themselves.
+  // Problems whose solutions Newton reaches from far (grasps) set it to infinity.
+  double krawczyk_width = 0.05;
   // Merge touching uncertified solution boxes of a square system into one (a singular root).
   bool merge_uncertified = true;
   // Called now and then with the running statistics (progress display).

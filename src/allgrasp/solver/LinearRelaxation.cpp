@@ -149,7 +149,17 @@ void LinearRelaxationContractor::contract(Box& box) {
       lp_->dual(0, 1);
       ++statistics_.lp_solved;
       if (lp_->isProvenPrimalInfeasible()) {
-        const bool certified = certify_infeasible(rows, box);
+        bool certified = certify_infeasible(rows, box);
+        if (!certified && options_.rigorous) {
+          // After an objective change CLP may have found the infeasibility in its primal
+          // phase, whose ray is often missing or inexact. With a zero objective every basis is
+          // dual feasible, so the dual simplex proves infeasibility itself and leaves a proper
+          // Farkas ray: one more LP, only on the boxes that may be empty.
+          lp_->setObjectiveCoefficient(previous, 0.0);
+          lp_->dual(0, 1);
+          ++statistics_.lp_solved;
+          certified = lp_->isProvenPrimalInfeasible() && certify_infeasible(rows, box);
+        }
         if (!options_.rigorous || certified) {
           ++statistics_.infeasible_certified;
           box.set_empty();

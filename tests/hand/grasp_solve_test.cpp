@@ -1,0 +1,114 @@
+// Planted grasps through the complete solver (issue #4): for random hands and configurations
+// inside the limits, with couplings that leave isolated solutions, the planted configuration
+// must be among the solutions returned, and every solution must be a true grasp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+#include "hand/grasp_test_support.hpp"
+
+namespace allgrasp {
+namespace {
+
+using test::Planted;
+using test::Rng;
+
+// Couples joints a and b of each listed finger in the configuration (phi_b = phi_a) and in the
+// grasp; the contacts are made again by forward kinematics.
+Planted coupled(const HandModel& hand, Planted p, const std::vector<Coupling>& couplings) {
+  for (const auto& k : couplings)
+    for (std::size_t j = 0; j < p.grasp.contacts.size(); ++j)
+      if (p.grasp.contacts[j].finger == k.finger)
+        p.configuration.joints[j][k.second - 1] = p.configuration.joints[j][k.first - 1];
+  p.grasp = test::regrasp(hand, p.configuration);
+  p.grasp.couplings = couplings;
+  return p;
+}
+
+struct Outcome {
+  SolveResult result;
+  bool planted_found = false;
+  double worst_distance = 0, worst_angle = 0;
+  int certified = 0;
+};
+
+Outcome solve_grasp(const HandModel& hand, const Planted& p) {
+  const GraspFormulation f = formulate_grasp(hand, p.grasp);
+  EXPECT_EQ(f.expected_dimension, 0);
+  const LiftedSystem lifted = lift(to_normal_form(f.system));
+  SolverOptions options;
+  options.threads = 2;
+  options.time_limit = 300;
+  options.krawczyk_width = INFINITY;  // as `allgrasp grasp` does
+  Outcome o;
+  o.result = solve(lifted, options);
+  for (const auto& s : o.result.solutions) {
+    const HandConfiguration c = decode_configuration(f, s.box);
+    const GraspResidual r = grasp_residual(hand, p.grasp, c);
+    o.worst_distance = std::max(o.worst_distance, r.distance);
+    o.worst_angle = std::max(o.worst_angle, r.normal_angle);
+    o.certified += s.certified;
+    double worst_joint = 0;
+    for (std::size_t j = 0; j < c.joints.size(); ++j)
+      for (int i = 0; i < 4; ++i)
+        worst_joint = std::max(
+            worst_joint,
+            std::fabs(std::remainder(c.joints[j][i] - p.configuration.joints[j][i], 2 * M_PI)));
+    if (worst_joint < 1e-6) o.planted_found = true;
+  }
+  return o;
+}
+
+// Four- and three-finger grasps take minutes each on two cores today (the solver is not yet
+// fast enough on them, see issue #4): they run when ALLGRASP_LONG_TESTS is set.
+bool long_tests_enabled() { return std::getenv("ALLGRASP_LONG_TESTS") != nullptr; }
+
+void expect_complete_and_planted(const Outcome& o, int trial) {
+  EXPECT_EQ(o.result.status, SolveStatus::kComplete) << "trial " << trial;
+  EXPECT_TRUE(o.planted_found) << "trial " << trial;
+  EXPECT_LT(o.worst_distance, 1e-9) << "trial " << trial << ": metres";
+  EXPECT_LT(o.worst_angle, 1e-9) << "trial " << trial << ": radians";
+  EXPECT_EQ(o.certified, static_cast<int>(o.result.solutions.size())) << "trial " << trial;
+}
+
+TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
+  if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
+  Rng rng(2024);
+  for (int trial = 0; trial < 3; ++trial) {
+    const HandModel hand = test::random_hand(rng);
+    const Planted p = coupled(hand, test::plant(hand, rng, 4), {{"ring", 3, 4}, {"middle", 3, 4}});
+    expect_complete_and_planted(solve_grasp(hand, p), trial);
+  }
+}
+
+TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
+  if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
+  Rng rng(77);
+  for (int trial = 0; trial < 3; ++trial) {
+    const HandModel hand = test::random_hand(rng);
+    const Planted p = coupled(hand, test::plant(hand, rng, 3),
+                              {{"ring", 3, 4}, {"middle", 3, 4}, {"index", 3, 4}});
+    expect_complete_and_planted(solve_grasp(hand, p), trial);
+  }
+}
+
+TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
+  Rng rng(78);
+  for (int trial = 0; trial < 3; ++trial) {
+    HandModel hand = test::random_hand(rng);
+    // phi_2 = phi_3 = phi_4 needs ranges that overlap.
+    for (auto& finger : hand.fingers)
+      finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
+    const Planted p = coupled(hand, test::plant(hand, rng, 2),
+                              {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+    expect_complete_and_planted(solve_grasp(hand, p), trial);
+  }
+}
+
+}  // namespace
+}  // namespace allgrasp
