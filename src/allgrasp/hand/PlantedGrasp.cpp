@@ -1,0 +1,142 @@
+#include "allgrasp/hand/PlantedGrasp.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace allgrasp {
+
+namespace {
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+Eigen::Vector3d random_unit(std::mt19937_64& rng) {
+  // Gaussian components give a direction uniform on the sphere.
+  std::normal_distribution<double> normal;
+  Eigen::Vector3d v(normal(rng), normal(rng), normal(rng));
+  return v.normalized();
+}
+
+// Round-trip exact text for a double, so the files describe exactly the planted grasp.
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+}
+
+std::string couplings_text(const std::vector<Coupling>& couplings) {
+  std::string text = "couplings:\n";
+  for (const Coupling& k : couplings)
+    text += "  - {finger: " + k.finger + ", joints: [" + std::to_string(k.first) + ", " +
+            std::to_string(k.second) + "]}\n";
+  return couplings.empty() ? "" : text;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+HandModel random_ma1_like_hand(std::mt19937_64& rng) {
+  HandModel hand;
+  hand.name = "random-ma1-like";
+  const char* names[] = {"ring", "middle", "index", "thumb"};
+  for (int j = 0; j < 4; ++j) {
+    FingerModel f;
+    f.name = names[j];
+    f.base = Eigen::Vector3d(0.01, -0.067 + 0.067 * j, 0.2) + 0.01 * random_unit(rng);
+    f.abduction_axis = random_unit(rng);
+    f.zero_flexion_axis = Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), f.abduction_axis) *
+                          f.abduction_axis.unitOrthogonal();
+    f.proximal = uniform(rng, 0.05, 0.08);
+    f.middle = uniform(rng, 0.04, 0.06);
+    f.tip = Eigen::Vector3d(0, uniform(rng, 0.02, 0.03), uniform(rng, 0.01, 0.02));
+    f.tip_normal =
+        Eigen::Vector3d(uniform(rng, -0.2, 0.2), uniform(rng, -0.2, 0.2), 1).normalized();
+    f.limits = {Interval(-0.3, 0.3), Interval(-1.6, 0.0), Interval(0.0, 1.6), Interval(0.0, 1.6)};
+    if (j == 3) f.limits[1] = Interval(1.5, 4.7);
+    hand.fingers.push_back(f);
+  }
+  return hand;
+}
+
+Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& configuration,
+                             int finger_count) {
+  Grasp grasp;
+  const Eigen::Matrix3d rotation = configuration.object_pose.topLeftCorner<3, 3>();
+  const Eigen::Vector3d origin = configuration.object_pose.topRightCorner<3, 1>();
+  for (int j = 0; j < finger_count; ++j) {
+    const FingerModel& m = hand.fingers[j];
+    const FingerFrames frames = finger_frames(m, configuration.joints[j]);
+    Eigen::Matrix3d distal;
+    distal << frames.r2, frames.p4, frames.r2.cross(frames.p4);
+    const Eigen::Vector3d tip =
+        m.base + m.proximal * frames.p2 + m.middle * frames.p3 + distal * m.tip;
+    grasp.contacts.push_back({m.name, rotation.transpose() * (tip - origin),
+                              -(rotation.transpose() * (distal * m.tip_normal))});
+  }
+  return grasp;
+}
+
+PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger_count,
+                         const std::vector<Coupling>& couplings) {
+  PlantedGrasp p;
+  p.hand = hand;
+  const Eigen::Matrix3d rotation =
+      Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), random_unit(rng)).toRotationMatrix();
+  const Eigen::Vector3d origin(uniform(rng, 0.05, 0.1), uniform(rng, -0.02, 0.02),
+                               uniform(rng, 0.15, 0.25));
+  p.configuration.object_pose.topLeftCorner<3, 3>() = rotation;
+  p.configuration.object_pose.topRightCorner<3, 1>() = origin;
+  for (int j = 0; j < finger_count; ++j) {
+    const FingerModel& m = hand.fingers[j];
+    std::array<double, 4> phi{};
+    for (int i = 0; i < 4; ++i) phi[i] = uniform(rng, m.limits[i].lo(), m.limits[i].hi());
+    // A coupled joint copies its partner; the planted joints keep the same limits (3 and 4).
+    for (const Coupling& k : couplings)
+      if (k.finger == m.name) phi[k.second - 1] = phi[k.first - 1];
+    p.configuration.joints.push_back(phi);
+  }
+  p.grasp = grasp_of_configuration(hand, p.configuration, finger_count);
+  p.grasp.couplings = couplings;
+  return p;
+}
+
+void write_hand_yaml(const HandModel& hand, const std::string& path) {
+  std::string text = "name: " + hand.name + "\nfingers:\n";
+  for (const FingerModel& f : hand.fingers) {
+    text += "  - name: " + f.name + "\n";
+    text += "    base: " + vector_text(f.base) + "\n";
+    text += "    abduction_axis: " + vector_text(f.abduction_axis) + "\n";
+    text += "    zero_flexion_axis: " + vector_text(f.zero_flexion_axis) + "\n";
+    text += "    phalanges: [" + number(f.proximal) + ", " + number(f.middle) + "]\n";
+    text += "    tip: " + vector_text(f.tip) + "\n";
+    text += "    tip_normal: " + vector_text(f.tip_normal) + "\n";
+    text += "    limits: [";
+    for (int i = 0; i < 4; ++i)
+      text += std::string(i ? ", " : "") + "[" + number(f.limits[i].lo()) + ", " +
+              number(f.limits[i].hi()) + "]";
+    text += "]\n";
+  }
+  write_text(path, text + couplings_text(hand.couplings));
+}
+
+void write_grasp_yaml(const Grasp& grasp, const std::string& hand_path, const std::string& path) {
+  std::string text = "hand: \"" + hand_path + "\"\ncontacts:\n";
+  for (const Contact& c : grasp.contacts)
+    text += "  - {finger: " + c.finger + ", point: " + vector_text(c.point) +
+            ", normal: " + vector_text(c.normal) + "}\n";
+  write_text(path, text + couplings_text(grasp.couplings));
+}
+
+}  // namespace allgrasp

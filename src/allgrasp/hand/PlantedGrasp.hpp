@@ -1,0 +1,41 @@
+// Random planted grasps for tests and benchmarks: a four-finger hand with jittered MA-I-like
+// geometry, a configuration drawn inside its joint limits, and the contacts that this
+// configuration realises (made by forward kinematics), so that a solution is known to exist.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/HandModel.hpp"
+
+namespace allgrasp {
+
+// A hand of four fingers (ring, middle, index, thumb) near the MA-I's proportions, in metres
+// and radians; the thumb's second joint has a range wider than pi, as the MA-I thumb.
+HandModel random_ma1_like_hand(std::mt19937_64& rng);
+
+struct PlantedGrasp {
+  HandModel hand;
+  Grasp grasp;
+  HandConfiguration configuration;  // realises the grasp; satisfies the couplings
+};
+
+// The grasp of `configuration` by the hand's first `finger_count` fingers: contact points and
+// outward object normals in the object frame, from forward kinematics.
+Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& configuration,
+                             int finger_count);
+
+// A random configuration of the first `finger_count` fingers inside the joint limits (the
+// coupled joints of `couplings` equal), a random object pose in front of the palm, and its grasp
+// carrying `couplings`.
+PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger_count,
+                         const std::vector<Coupling>& couplings);
+
+// The hand and grasp as YAML files (design.md section 4, metres and radians), so that the
+// command line can solve a planted grasp. The grasp file names the hand file by its path.
+void write_hand_yaml(const HandModel& hand, const std::string& path);
+void write_grasp_yaml(const Grasp& grasp, const std::string& hand_path, const std::string& path);
+
+}  // namespace allgrasp
