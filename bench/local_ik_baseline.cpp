@@ -8,6 +8,7 @@
 //   local_ik_baseline [--allgrasp PATH | --skip-allgrasp] [--time-limit T] [--planted N]
 //                     [--seed S] [--ma1 DIR] [--start-pose best-fit|random] [--work DIR]
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -104,6 +105,16 @@ CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_l
   for (const auto& s : json["solutions"])
     all.push_back(read_configuration(s["joints"], s["object_pose"], c.grasp,
                                      units.radians_per_angle(), units.metres_per_length()));
+  // allgrasp decodes angles by atan2, in (-pi, pi]; a joint whose range reaches past pi (the
+  // MA-I thumb's) is compared in its limits' turn, as the local results are.
+  for (HandConfiguration& configuration : all)
+    for (std::size_t j = 0; j < c.grasp.contacts.size(); ++j)
+      for (int i = 0; i < 4; ++i) {
+        const Interval& limit = c.hand.fingers[c.hand.find(c.grasp.contacts[j].finger)].limits[i];
+        double& phi = configuration.joints[j][i];
+        while (phi < limit.lo()) phi += 2 * M_PI;
+        while (phi - 2 * M_PI >= limit.lo()) phi -= 2 * M_PI;
+      }
   run.distinct = distinct_configurations(all, kCompleteTolerance, kCompleteTolerance);
   return run;
 }
@@ -249,9 +260,10 @@ int main(int argc, char** argv) {
     std::string plant_found = "-";
     if (c.planted) {
       ++planted_cases;
-      plant_found = std::string(complete.status == "skipped" || complete.status == "failed"
-                                    ? "-"
-                                    : (contains(complete.distinct, *c.planted) ? "yes" : "no")) +
+      plant_found = std::string(complete.status == "skipped" || complete.status == "failed" ? "-"
+                                : contains(complete.distinct, *c.planted)                   ? "yes"
+                                : complete.status == "complete"                             ? "no"
+                                                                : "open") +
                     " / " + (contains(local.solutions, *c.planted) ? "yes" : "no");
       for (int s = 0; s < 3; ++s)
         if (local.distinct[s] == 0) ++misses[s];
