@@ -176,6 +176,36 @@ TEST(LocalGraspSolver, OneRandomStartMissesSomePlantedGrasps) {
   EXPECT_LT(missed, cases) << "the solver should succeed on some grasps";
 }
 
+// Both start poses put the contact points' centroid on the fingertips' centroid; the best fit
+// (Kabsch) leaves the smaller position residual for the same joint angles.
+TEST(LocalGraspSolver, StartPosesCentreTheObjectAndBestFitFitsBetter) {
+  Rng rng(9);
+  for (int trial = 0; trial < 20; ++trial) {
+    const PlantedGrasp p = random_planted(rng);
+    const LocalGraspSolver solver(p.hand, p.grasp);
+    Rng copy = rng;
+    const HandConfiguration fit = solver.random_start(rng, StartPose::kBestFit);
+    const HandConfiguration turned = solver.random_start(copy, StartPose::kRandomRotation);
+    ASSERT_EQ(fit.joints, turned.joints);  // the joints are drawn first, from the same state
+    double fit_error = 0, turned_error = 0;
+    for (const HandConfiguration* c : {&fit, &turned}) {
+      const Eigen::VectorXd r = solver.residuals(*c);
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      double squares = 0;
+      for (int j = 0; j < 4; ++j) {
+        mean += r.segment<3>(6 * j) / 4;
+        squares += r.segment<3>(6 * j).squaredNorm();
+      }
+      EXPECT_LT(mean.norm(), 1e-12) << trial;
+      (c == &fit ? fit_error : turned_error) = squares;
+      const Eigen::Matrix3d rotation = c->object_pose.topLeftCorner<3, 3>();
+      EXPECT_LT((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+      EXPECT_NEAR(rotation.determinant(), 1, 1e-12);
+    }
+    EXPECT_LE(fit_error, turned_error + 1e-15) << trial;
+  }
+}
+
 TEST(LocalGraspSolver, DistinctConfigurationsMergeRepeats) {
   Rng rng(8);
   const PlantedGrasp p = random_planted(rng);
