@@ -2,4 +2,7 @@
 add_executable(bench_systems bench_systems.cpp)
 target_compile_options(bench_systems PRIVATE ${ALLGRASP_WARNINGS})
 target_link_libraries(bench_systems PRIVATE allgrasp_core)
-add_custom_target(benchmarks DEPENDS bench_systems)
+add_executable(bench_components bench_components.cpp)
+target_compile_options(bench_components PRIVATE ${ALLGRASP_WARNINGS})
+target_link_libraries(bench_components PRIVATE allgrasp_core)
+add_custom_target(benchmarks DEPENDS bench_systems bench_components)

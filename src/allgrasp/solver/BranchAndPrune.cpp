@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "allgrasp/solver/BoxQueue.hpp"
+#include "allgrasp/solver/Components.hpp"
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LinearRelaxation.hpp"
 #include "allgrasp/solver/Propagation.hpp"
@@ -42,26 +43,11 @@ Box head(const Box& box, std::size_t count) {
 }
 
 std::vector<Box> merge_touching(std::vector<Box> boxes) {
-  std::vector<int> parent(boxes.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < boxes.size(); ++i)
-    for (std::size_t j = i + 1; j < boxes.size(); ++j)
-      if (boxes[i].intersects(boxes[j]))
-        parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
   std::vector<Box> merged;
-  std::vector<int> slot(boxes.size(), -1);
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const int r = find(static_cast<int>(i));
-    if (slot[r] < 0) {
-      slot[r] = static_cast<int>(merged.size());
-      merged.push_back(boxes[i]);
-    } else {
-      merged[slot[r]] = hull(merged[slot[r]], boxes[i]);
-    }
+  for (const auto& component : connected_components(touch_graph(boxes))) {
+    Box h = boxes[component.front()];
+    for (int i : component) h = hull(h, boxes[i]);
+    merged.push_back(std::move(h));
   }
   return merged;
 }

@@ -7,18 +7,6 @@ namespace allgrasp {
 
 namespace {
 
-Polynomial differentiate(const Polynomial& p, int variable) {
-  Polynomial d;
-  for (const auto& [m, c] : p.terms()) {
-    const int e = m.exponent_of(variable);
-    if (e == 0) continue;
-    std::vector<Monomial::Factor> f;
-    for (const auto& [v, k] : m.factors()) f.emplace_back(v, v == variable ? k - 1 : k);
-    d.add_term(c * Interval(static_cast<double>(e)), Monomial(std::move(f)));
-  }
-  return d;
-}
-
 Box point_box(const std::vector<double>& y) {
   std::vector<Interval> v;
   v.reserve(y.size());
@@ -35,7 +23,7 @@ KrawczykOperator::KrawczykOperator(const PolynomialSystem& system) : variables_(
   derivative_.resize(equations_.size());
   for (std::size_t i = 0; i < equations_.size(); ++i)
     for (int j : equations_[i].variables())
-      derivative_[i].emplace_back(j, differentiate(equations_[i], j));
+      derivative_[i].emplace_back(j, derivative(equations_[i], j));
 }
 
 std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {

@@ -193,4 +193,16 @@ std::string Polynomial::to_string(const std::function<std::string(int)>& name) c
   return out;
 }
 
+Polynomial derivative(const Polynomial& p, int variable) {
+  Polynomial d;
+  for (const auto& [m, c] : p.terms()) {
+    const int e = m.exponent_of(variable);
+    if (e == 0) continue;
+    std::vector<Monomial::Factor> f;
+    for (const auto& [v, k] : m.factors()) f.emplace_back(v, v == variable ? k - 1 : k);
+    d.add_term(c * Interval(static_cast<double>(e)), Monomial(std::move(f)));
+  }
+  return d;
+}
+
 }  // namespace allgrasp

@@ -80,4 +80,8 @@ class Polynomial {
   Terms terms_;
 };
 
+// The partial derivative with respect to a variable (exact: the coefficients are scaled by
+// the integer exponents in interval arithmetic).
+Polynomial derivative(const Polynomial& p, int variable);
+
 }  // namespace allgrasp

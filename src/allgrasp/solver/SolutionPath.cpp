@@ -1,0 +1,290 @@
+#include "allgrasp/solver/SolutionPath.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <set>
+
+namespace allgrasp {
+
+EquationProjector::EquationProjector(const PolynomialSystem& system) : variables_(system.size()) {
+  for (const auto& c : system.constraints())
+    if (c.relation == Relation::kEqual) equations_.push_back(c.polynomial);
+  derivatives_.resize(equations_.size());
+  for (std::size_t i = 0; i < equations_.size(); ++i)
+    for (int j : equations_[i].variables())
+      derivatives_[i].emplace_back(j, derivative(equations_[i], j));
+}
+
+double EquationProjector::residual(const std::vector<double>& point) const {
+  double r = 0;
+  for (const auto& e : equations_) r = std::max(r, std::abs(e.evaluate(point).mid()));
+  return r;
+}
+
+EquationProjector::Result EquationProjector::project(std::vector<double> x, int most_steps) const {
+  const long m = static_cast<long>(equations_.size()), n = static_cast<long>(variables_);
+  x.resize(variables_, 0.0);
+  Result result;
+  double r = residual(x);
+  for (int step = 0; step < most_steps && r > 1e-14 && m > 0; ++step) {
+    Eigen::VectorXd f(m);
+    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, n);
+    for (long i = 0; i < m; ++i) {
+      f[i] = equations_[i].evaluate(x).mid();
+      for (const auto& [j, d] : derivatives_[i]) jacobian(i, j) = d.evaluate(x).mid();
+    }
+    // The least-squares step of least norm: moves the point as little as possible.
+    const Eigen::VectorXd dx = jacobian.completeOrthogonalDecomposition().solve(f);
+    if (!dx.allFinite()) break;
+    // Backtrack when a full step overshoots (far from the set the linearisation is poor).
+    double t = 1;
+    std::vector<double> trial(x.size());
+    double trial_residual = r;
+    for (int halving = 0; halving < 12; ++halving, t *= 0.5) {
+      for (long j = 0; j < n; ++j) trial[j] = x[j] - t * dx[j];
+      trial_residual = residual(trial);
+      if (trial_residual < r) break;
+    }
+    if (!(trial_residual < r)) break;
+    x = trial;
+    r = trial_residual;
+  }
+  result.point = std::move(x);
+  result.residual = r;
+  result.converged = r <= 1e-9;
+  return result;
+}
+
+namespace {
+
+// Graph distances from a source over the component's local graph.
+std::vector<int> distances(const std::vector<std::vector<int>>& adjacency, int source) {
+  std::vector<int> d(adjacency.size(), -1);
+  std::deque<int> queue{source};
+  d[source] = 0;
+  while (!queue.empty()) {
+    const int u = queue.front();
+    queue.pop_front();
+    for (int v : adjacency[u])
+      if (d[v] < 0) {
+        d[v] = d[u] + 1;
+        queue.push_back(v);
+      }
+  }
+  return d;
+}
+
+int farthest(const std::vector<int>& d, const std::vector<char>& alive) {
+  int best = -1;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (alive[i] && d[i] >= 0 && (best < 0 || d[i] > d[best])) best = static_cast<int>(i);
+  return best;
+}
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Dead ends shorter than this many sections are ragged tube walls, not branches of the curve.
+constexpr std::size_t kShortestBranch = 3;
+
+}  // namespace
+
+CurveOrder order_curve(const std::vector<Box>& boxes, const TouchGraph& graph,
+                       const std::vector<int>& component, std::size_t /*count*/) {
+  CurveOrder order;
+  if (component.empty()) return order;
+  const int size = static_cast<int>(component.size());
+  std::vector<int> local(boxes.size(), -1);
+  for (int k = 0; k < size; ++k) local[component[k]] = k;
+  std::vector<std::vector<int>> adjacency(size);
+  for (int k = 0; k < size; ++k)
+    for (int j : graph[component[k]])
+      if (local[j] >= 0) adjacency[k].push_back(local[j]);
+
+  // Levels of the distance from one end (the box farthest from an arbitrary one).
+  const std::vector<char> all(size, 1);
+  const int end = farthest(distances(adjacency, 0), all);
+  const std::vector<int> level = distances(adjacency, end);
+
+  // Sections: connected pieces of each level.
+  std::vector<int> parent(size);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int u = 0; u < size; ++u)
+    for (int v : adjacency[u])
+      if (level[u] == level[v]) parent[find_root(parent, u)] = find_root(parent, v);
+  std::vector<int> section_of(size, -1), root_section(size, -1);
+  std::vector<std::vector<int>> sections;
+  for (int u = 0; u < size; ++u) {
+    const int r = find_root(parent, u);
+    if (root_section[r] < 0) {
+      root_section[r] = static_cast<int>(sections.size());
+      sections.emplace_back();
+    }
+    section_of[u] = root_section[r];
+    sections[section_of[u]].push_back(component[u]);
+  }
+  const int count = static_cast<int>(sections.size());
+  std::vector<std::set<int>> links(count);
+  for (int u = 0; u < size; ++u)
+    for (int v : adjacency[u])
+      if (level[v] == level[u] + 1) {
+        links[section_of[u]].insert(section_of[v]);
+        links[section_of[v]].insert(section_of[u]);
+      }
+
+  // Remove short spurs, repeatedly (removing one can expose another).
+  std::vector<char> alive(count, 1);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int s = 0; s < count; ++s) {
+      if (!alive[s] || links[s].size() != 1) continue;
+      std::vector<int> chain{s};
+      int previous = -1, at = s;
+      while (links[at].size() <= 2) {
+        int next = -1;
+        for (int t : links[at])
+          if (t != previous) next = t;
+        if (next < 0) break;
+        previous = at;
+        at = next;
+        if (links[at].size() <= 2) chain.push_back(at);
+        if (chain.size() >= kShortestBranch) break;
+      }
+      // Only a spur ends at a junction; a chain ending at a leaf is the whole curve.
+      if (links[at].size() < 3 || chain.size() >= kShortestBranch) continue;
+      for (int c : chain) {
+        alive[c] = 0;
+        for (int t : links[c]) links[t].erase(c);
+        links[c].clear();
+      }
+      changed = true;
+    }
+  }
+
+  std::vector<std::vector<int>> section_graph(count);
+  for (int s = 0; s < count; ++s)
+    if (alive[s]) section_graph[s].assign(links[s].begin(), links[s].end());
+  int start = -1;
+  bool every_degree_two = true;
+  for (int s = 0; s < count; ++s) {
+    if (!alive[s]) continue;
+    if (start < 0) start = s;
+    if (links[s].size() != 2) every_degree_two = false;
+  }
+  std::vector<int> route;
+  if (every_degree_two && count >= 3) {
+    // A loop: walk around it.
+    order.closed = true;
+    int previous = -1, at = start;
+    do {
+      route.push_back(at);
+      const int next =
+          section_graph[at][0] != previous ? section_graph[at][0] : section_graph[at][1];
+      previous = at;
+      at = next;
+    } while (at != start && route.size() <= static_cast<std::size_t>(count));
+  } else {
+    // The longest route (by sections) between two far ends.
+    const int a = farthest(distances(section_graph, start), alive);
+    const std::vector<int> from_a = distances(section_graph, a);
+    int b = farthest(from_a, alive);
+    route.push_back(b);
+    while (b != a) {
+      for (int t : section_graph[b])
+        if (from_a[t] == from_a[b] - 1) {
+          b = t;
+          break;
+        }
+      route.push_back(b);
+    }
+  }
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    if (links[route[k]].size() >= 3) order.branch_sections.push_back(static_cast<int>(k));
+    std::vector<int> members = sections[route[k]];
+    std::sort(members.begin(), members.end());
+    order.sections.push_back(std::move(members));
+  }
+  return order;
+}
+
+namespace {
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+double polyline_length(const std::vector<std::vector<double>>& points, bool closed) {
+  double length = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) length += distance(points[k - 1], points[k]);
+  if (closed && points.size() > 2) length += distance(points.back(), points.front());
+  return length;
+}
+
+}  // namespace
+
+SolutionPath trace_curve(const EquationProjector& projector, const std::vector<Box>& boxes,
+                         const TouchGraph& graph, const Component& component, double spacing) {
+  SolutionPath path;
+  const std::size_t n = projector.variables();
+  const CurveOrder order = order_curve(boxes, graph, component.boxes, n);
+  path.closed = order.closed;
+  // One point per section: its centre, projected onto the curve.
+  std::vector<std::vector<double>> nodes;
+  for (const auto& section : order.sections) {
+    std::vector<double> c(n, 0.0);
+    for (int b : section)
+      for (std::size_t i = 0; i < n; ++i) c[i] += boxes[b][i].mid();
+    for (double& v : c) v /= static_cast<double>(section.size());
+    nodes.push_back(projector.project(std::move(c)).point);
+  }
+  // Arc length along the projected nodes.
+  std::vector<double> at(nodes.size() + 1, 0.0);
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+    at[k] = at[k - 1] + distance(nodes[k - 1], nodes[k]);
+  const bool wrap = path.closed && nodes.size() > 2;
+  double total = nodes.empty() ? 0 : at[nodes.size() - 1];
+  if (wrap) {
+    at[nodes.size()] = total + distance(nodes.back(), nodes.front());
+    total = at[nodes.size()];
+  }
+  if (!(spacing > 0) || !(total > 0) || nodes.size() < 2) {
+    path.points = nodes;
+  } else {
+    const long segments = std::max<long>(wrap ? 3 : 1, std::lround(total / spacing));
+    const double step = total / static_cast<double>(segments);
+    const long samples = wrap ? segments : segments + 1;
+    std::size_t k = 0;  // the node segment [k, k + 1] holding the sample
+    const std::size_t last_segment = wrap ? nodes.size() - 1 : nodes.size() - 2;
+    for (long j = 0; j < samples; ++j) {
+      const double s = std::min(total, step * static_cast<double>(j));
+      while (k < last_segment && at[k + 1] < s) ++k;
+      const auto& a = nodes[k];
+      const auto& b = nodes[(k + 1) % nodes.size()];
+      const double span = at[k + 1] - at[k];
+      const double t = span > 0 ? std::clamp((s - at[k]) / span, 0.0, 1.0) : 0.0;
+      std::vector<double> p(n);
+      for (std::size_t i = 0; i < n; ++i) p[i] = a[i] + t * (b[i] - a[i]);
+      path.points.push_back(projector.project(std::move(p)).point);
+    }
+    for (int section : order.branch_sections) {
+      const long j = std::lround(at[section] / step);
+      path.branch_points.push_back(static_cast<int>(std::clamp<long>(j, 0, samples - 1)));
+    }
+  }
+  if (path.branch_points.empty() && path.points.size() == nodes.size())
+    path.branch_points = order.branch_sections;
+  for (const auto& p : path.points)
+    path.largest_residual = std::max(path.largest_residual, projector.residual(p));
+  path.length = polyline_length(path.points, path.closed);
+  return path;
+}
+
+}  // namespace allgrasp
