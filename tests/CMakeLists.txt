@@ -27,3 +27,10 @@ allgrasp_layer_test(app)
 if(TARGET test_app)
   add_dependencies(test_app allgrasp)
 endif()
+
+# The viewer in headless Chromium (Debian packages chromium, libjs-three, libpng-dev).
+pkg_check_modules(PNG IMPORTED_TARGET libpng)
+if(PNG_FOUND)
+  allgrasp_layer_test(browser PkgConfig::PNG)
+  add_dependencies(test_browser allgrasp)
+endif()

@@ -12,8 +12,10 @@
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
+#include "allgrasp/io/ViewerPage.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/solver/SolutionPath.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/InputError.hpp"
 #include "allgrasp/system/MinibexReader.hpp"
@@ -28,6 +30,12 @@ using namespace allgrasp;
 void print_progress(const SolverStatistics& s) {
   std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
                s.open_boxes, s.solutions, s.seconds);
+}
+
+std::vector<Box> solution_boxes(const SolveResult& result) {
+  std::vector<Box> boxes;
+  for (const auto& s : result.solutions) boxes.push_back(s.box);
+  return boxes;
 }
 
 void write_output(const std::string& path, const std::string& text) {
@@ -93,7 +101,9 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options);
-  const auto json = solution_json(form.system, result);
+  auto json = solution_json(form.system, result);
+  add_components(json, analyse_solutions(form.system, solution_boxes(result),
+                                         form.system.original_count(), false, 0));
   if (table) {
     std::cout << solution_table(form.system, result);
     if (!json_path.empty()) write_output(json_path, json.dump(1) + "\n");
@@ -125,8 +135,13 @@ GraspProblem load_grasp_problem(const std::string& grasp_file, const std::string
   return p;
 }
 
+struct PathOptions {
+  double spacing = 0;  // arc length between path points (0: the solution box width)
+  std::string csv;     // write the paths here as CSV ("" : do not)
+};
+
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
-              bool sigma_given, const std::string& json_path) {
+              bool sigma_given, const std::string& json_path, const PathOptions& paths) {
   const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
@@ -135,8 +150,15 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
   const SolveResult result = solve_input(grasp_file, lifted, options);
-  const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
+  // A curve's points every box width by default: as fine as the cover resolves it. A joint
+  // counts as at its limit within two box widths (the cover's resolution of cosine and sine).
+  const SolutionAnalysis analysis = analyse_solutions(
+      f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
+      paths.spacing > 0 ? paths.spacing : options.sigma);
+  const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result),
+                               analysis, 2 * options.sigma);
   write_output(json_path, json.dump(1) + "\n");
+  if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
                grasp_file.c_str(), result.status == SolveStatus::kComplete ? "complete" : "stopped",
                f.expected_dimension, result.solutions.size(), result.statistics.boxes_processed,
@@ -208,6 +230,20 @@ int main(int argc, char** argv) {
   grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
       ->check(CLI::NonNegativeNumber);
 
+  PathOptions path_options;
+  grasp_cmd
+      ->add_option("--path-spacing", path_options.spacing,
+                   "arc length between the points of a curve's path (default: sigma)")
+      ->check(CLI::PositiveNumber);
+  grasp_cmd->add_option("--path-csv", path_options.csv, "also write the curves' paths as CSV");
+
+  auto* view_cmd = app.add_subcommand(
+      "view", "write a self-contained HTML page that shows a grasp result (three.js, offline)");
+  std::string view_file, page_path, three_path = default_three_js_path();
+  view_cmd->add_option("result", view_file, "the result of 'allgrasp grasp --json'")->required();
+  view_cmd->add_option("-o,--output", page_path, "the HTML page to write")->required();
+  view_cmd->add_option("--three", three_path, "three.min.js to inline")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -227,7 +263,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*grasp_cmd)
-      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path);
+      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path,
+                       path_options);
+    if (*view_cmd) {
+      write_output(page_path, viewer_page_from_file(view_file, three_path));
+      return 0;
+    }
     if (*normal_cmd) {
       const NormalForm form = to_normal_form(read_minibex_file(normal_file));
       std::cout << to_minibex(form.system, "normal form of " + normal_file);

@@ -1,8 +1,42 @@
 #include "allgrasp/io/GraspJson.hpp"
 
+#include <cmath>
+#include <sstream>
+
 namespace allgrasp {
 
 namespace {
+
+nlohmann::json vector_json(const Eigen::Vector3d& v, double unit) {
+  return {v[0] / unit, v[1] / unit, v[2] / unit};
+}
+
+// The hand's geometry as the viewer draws it (file units, like the rest of the result).
+nlohmann::json hand_json(const HandModel& hand, double length_unit, double angle_unit) {
+  nlohmann::json fingers = nlohmann::json::array();
+  for (const FingerModel& m : hand.fingers) {
+    nlohmann::json limits = nlohmann::json::array();
+    for (const Interval& l : m.limits) limits.push_back({l.lo() / angle_unit, l.hi() / angle_unit});
+    fingers.push_back({{"name", m.name},
+                       {"base", vector_json(m.base, length_unit)},
+                       {"abduction_axis", vector_json(m.abduction_axis, 1)},
+                       {"zero_flexion_axis", vector_json(m.zero_flexion_axis, 1)},
+                       {"phalanges", {m.proximal / length_unit, m.middle / length_unit}},
+                       {"tip", vector_json(m.tip, length_unit)},
+                       {"tip_normal", vector_json(m.tip_normal, 1)},
+                       {"limits", limits}});
+  }
+  return {{"name", hand.name}, {"fingers", fingers}};
+}
+
+// The angle moved by whole turns into the limit range when it fits there (atan2 gives
+// (-pi, pi], a range such as [0, 4] rad needs the other representative).
+double into_limits(double phi, const Interval& limits) {
+  if (phi < limits.lo()) phi += 2 * M_PI;
+  if (phi > limits.hi()) phi -= 2 * M_PI;
+  return phi >= limits.lo() - 1e-9 && phi <= limits.hi() + 1e-9 ? phi
+                                                                : std::remainder(phi, 2 * M_PI);
+}
 
 nlohmann::json matrix_json(const Eigen::Matrix4d& m, double length_unit) {
   nlohmann::json rows = nlohmann::json::array();
@@ -17,7 +51,8 @@ nlohmann::json matrix_json(const Eigen::Matrix4d& m, double length_unit) {
 }  // namespace
 
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const GraspFormulation& f,
-                          const SolveResult& result, const nlohmann::json& solve_json) {
+                          const SolveResult& result, const nlohmann::json& solve_json,
+                          const SolutionAnalysis& analysis, double limit_tolerance) {
   nlohmann::json out;
   out["status"] = solve_json["status"];
   out["dimension"] = f.expected_dimension;
@@ -31,7 +66,8 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
     nlohmann::json j;
     j["box"] = solve_json["solutions"][k]["box"];
     j["certified"] = s.certified;
-    j["component"] = static_cast<int>(k);
+    j["component"] =
+        k < analysis.component_of.size() ? analysis.component_of[k] : static_cast<int>(k);
     nlohmann::json joints = nlohmann::json::object();
     for (std::size_t i = 0; i < f.fingers.size(); ++i) {
       nlohmann::json angles = nlohmann::json::array();
@@ -47,9 +83,96 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
     solutions.push_back(j);
   }
   out["solutions"] = solutions;
+  out["hand"] = hand_json(hand, length_unit, angle_unit);
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const Contact& c : grasp.contacts)
+    contacts.push_back({{"finger", c.finger},
+                        {"point", vector_json(c.point, length_unit)},
+                        {"normal", vector_json(c.normal, 1)}});
+  out["contacts"] = contacts;
+  nlohmann::json components = nlohmann::json::array();
+  for (std::size_t c = 0; c < analysis.components.size(); ++c) {
+    const Component& component = analysis.components[c];
+    nlohmann::json j = {{"kind", to_string(component.kind)},
+                        {"boxes", component.boxes},
+                        {"local_dimension", component.local_dimension},
+                        {"matches_dimension", component.local_dimension == f.expected_dimension}};
+    const SolutionPath& path = c < analysis.paths.size() ? analysis.paths[c] : SolutionPath{};
+    if (!path.points.empty()) {
+      nlohmann::json points = nlohmann::json::array();
+      double arc = 0;
+      for (std::size_t p = 0; p < path.points.size(); ++p) {
+        if (p > 0) {
+          double d = 0;
+          for (std::size_t i = 0; i < path.points[p].size(); ++i)
+            d += std::pow(path.points[p][i] - path.points[p - 1][i], 2);
+          arc += std::sqrt(d);
+        }
+        std::vector<Interval> point;
+        for (double x : path.points[p]) point.emplace_back(x);
+        const HandConfiguration config = decode_configuration(f, Box(std::move(point)));
+        nlohmann::json joints = nlohmann::json::object(), at_limit = nlohmann::json::array();
+        for (std::size_t i = 0; i < f.fingers.size(); ++i) {
+          const FingerModel& m = hand.fingers[f.fingers[i].finger];
+          nlohmann::json angles = nlohmann::json::array();
+          for (int q = 0; q < 4; ++q) {
+            const double phi = into_limits(config.joints[i][q], m.limits[q]);
+            angles.push_back(phi / angle_unit);
+            for (const auto& [side, bound] :
+                 {std::pair{"lower", m.limits[q].lo()}, std::pair{"upper", m.limits[q].hi()}})
+              if (std::abs(std::remainder(phi - bound, 2 * M_PI)) <= limit_tolerance)
+                at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", side}});
+          }
+          joints[m.name] = angles;
+        }
+        points.push_back({{"joints", joints},
+                          {"object_pose", matrix_json(config.object_pose, length_unit)},
+                          {"arc_length", arc},
+                          {"at_limit", at_limit}});
+      }
+      j["path"] = points;
+      j["closed"] = path.closed;
+      j["branch_points"] = path.branch_points;
+      j["length"] = path.length;
+      j["largest_residual"] = path.largest_residual;
+    }
+    components.push_back(j);
+  }
+  out["components"] = components;
   out["stats"] = solve_json["stats"];
   if (solve_json.contains("open_boxes")) out["open_boxes"] = solve_json["open_boxes"];
   return out;
+}
+
+std::string path_csv(const nlohmann::json& result) {
+  std::ostringstream out;
+  out.precision(12);
+  // The grasp's fingers, in contact order (the joints of each path point).
+  std::vector<std::string> names;
+  for (const auto& c : result.at("contacts")) names.push_back(c.at("finger").get<std::string>());
+  out << "component,point,arc_length";
+  for (const auto& n : names)
+    for (int q = 1; q <= 4; ++q) out << "," << n << "_phi" << q;
+  out << ",object_x,object_y,object_z,at_limit\n";
+  const auto& components = result.at("components");
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (!components[c].contains("path")) continue;
+    const auto& path = components[c]["path"];
+    for (std::size_t p = 0; p < path.size(); ++p) {
+      const auto& point = path[p];
+      out << c << "," << p << "," << point.at("arc_length").get<double>();
+      for (const auto& n : names)
+        for (int q = 0; q < 4; ++q) out << "," << point.at("joints").at(n)[q].get<double>();
+      for (int r = 0; r < 3; ++r) out << "," << point.at("object_pose")[r][3].get<double>();
+      out << ",";
+      const auto& limits = point.at("at_limit");
+      for (std::size_t k = 0; k < limits.size(); ++k)
+        out << (k ? ";" : "") << limits[k].at("finger").get<std::string>() << ":"
+            << limits[k].at("joint").get<int>() << ":" << limits[k].at("side").get<std::string>();
+      out << "\n";
+    }
+  }
+  return out.str();
 }
 
 }  // namespace allgrasp

@@ -2,18 +2,33 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/SolutionPath.hpp"
 
 namespace allgrasp {
 
-// {"status", "dimension", "solutions": [{"box", "certified", "component", "joints": {finger:
-// [phi_1..phi_4] in the grasp file's angle unit}, "object_pose" (T_ho, file length unit),
-// "wrist_pose" (T_wh, when the grasp gives T_wo), "residual": {"distance", "normal_angle"}}],
-// "components", "stats"}.
+// {"status", "dimension", "units", "solutions": [{"box", "certified", "component", "joints":
+// {finger: [phi_1..phi_4] in the grasp file's angle unit}, "object_pose" (T_ho, file length
+// unit), "wrist_pose" (T_wh, when the grasp gives T_wo), "residual": {"distance",
+// "normal_angle"}}], "components", "stats"}, and what a viewer needs to draw it: "hand" (the
+// fingers' geometry and limits) and "contacts" (object frame), in the file's units.
+//
+// With an analysis, "components" lists each component's "kind", "boxes", "local_dimension" and
+// "matches_dimension" (local dimension = expected); a traced curve adds "path": [{"joints",
+// "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}]}],
+// "closed", "branch_points" (indices into the path), "length" and "largest_residual". A joint
+// is at a limit when within `limit_tolerance` radians of it.
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const GraspFormulation& formulation, const SolveResult& result,
-                          const nlohmann::json& solve_json);
+                          const nlohmann::json& solve_json, const SolutionAnalysis& analysis = {},
+                          double limit_tolerance = 1e-3);
+
+// The traced paths of a grasp result as CSV (one row per path point: component, point, arc
+// length, each finger's joints in the file's angle unit, the object origin, the joints at a
+// limit), for plotting.
+std::string path_csv(const nlohmann::json& grasp_result);
 
 }  // namespace allgrasp

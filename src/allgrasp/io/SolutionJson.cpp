@@ -66,4 +66,15 @@ nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& 
   return out;
 }
 
+void add_components(nlohmann::json& result, const SolutionAnalysis& analysis) {
+  nlohmann::json components = nlohmann::json::array();
+  for (const Component& c : analysis.components)
+    components.push_back(
+        {{"kind", to_string(c.kind)}, {"boxes", c.boxes}, {"local_dimension", c.local_dimension}});
+  result["components"] = components;
+  auto& solutions = result["solutions"];
+  for (std::size_t k = 0; k < solutions.size() && k < analysis.component_of.size(); ++k)
+    solutions[k]["component"] = analysis.component_of[k];
+}
+
 }  // namespace allgrasp

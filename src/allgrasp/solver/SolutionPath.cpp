@@ -288,3 +288,24 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
 }
 
 }  // namespace allgrasp
+
+namespace allgrasp {
+
+SolutionAnalysis analyse_solutions(const PolynomialSystem& system, const std::vector<Box>& boxes,
+                                   std::size_t count, bool trace_curves, double spacing) {
+  SolutionAnalysis analysis;
+  const TouchGraph graph = touch_graph(boxes, count);
+  analysis.components = classify_components(boxes, graph, count);
+  analysis.paths.resize(analysis.components.size());
+  analysis.component_of.assign(boxes.size(), -1);
+  for (std::size_t c = 0; c < analysis.components.size(); ++c)
+    for (int b : analysis.components[c].boxes) analysis.component_of[b] = static_cast<int>(c);
+  if (!trace_curves) return analysis;
+  const EquationProjector projector(system);
+  for (std::size_t c = 0; c < analysis.components.size(); ++c)
+    if (analysis.components[c].kind == ComponentKind::kCurve)
+      analysis.paths[c] = trace_curve(projector, boxes, graph, analysis.components[c], spacing);
+  return analysis;
+}
+
+}  // namespace allgrasp

@@ -65,3 +65,20 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
                          const TouchGraph& graph, const Component& component, double spacing);
 
 }  // namespace allgrasp
+
+namespace allgrasp {
+
+// The components of a search's solution boxes and, for the curves among them when paths are
+// wanted, their paths (empty for other components).
+struct SolutionAnalysis {
+  std::vector<Component> components;
+  std::vector<SolutionPath> paths;  // one per component; points empty unless a traced curve
+  std::vector<int> component_of;    // per box: index of its component
+};
+
+// `count`: the leading variables boxes are judged on; `trace_curves`: order and resample every
+// curve component every `spacing` of arc length on `system`'s equations.
+SolutionAnalysis analyse_solutions(const PolynomialSystem& system, const std::vector<Box>& boxes,
+                                   std::size_t count, bool trace_curves, double spacing);
+
+}  // namespace allgrasp

@@ -1,0 +1,579 @@
+#include "allgrasp/io/ViewerPage.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "allgrasp/system/InputError.hpp"
+
+namespace allgrasp {
+
+namespace {
+
+// The page around the script; @TITLE@, @RESULT@ and @THREE@ are filled in.
+constexpr const char* kPageHead = R"page(<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>@TITLE@</title>
+<style>
+  body { margin: 0; font: 13px sans-serif; display: flex; height: 100vh; background: #fff; }
+  #side { width: 300px; padding: 8px; box-sizing: border-box; overflow: auto; border-right: 1px solid #ddd; }
+  #main { flex: 1; display: flex; flex-direction: column; min-width: 0; }
+  #view { flex: 1; min-height: 0; }
+  #plot { height: 220px; width: 100%; border-top: 1px solid #ddd; }
+  #items { width: 100%; }
+  #info { white-space: pre-wrap; font-family: monospace; font-size: 12px; }
+  #position { width: 100%; }
+</style>
+</head>
+<body>
+<div id="side">
+  <div id="status">loading</div>
+  <p><label>show <select id="items"></select></label></p>
+  <div id="controls" style="display:none">
+    <input type="range" id="position" min="0" max="1000" value="0">
+    <button id="play">play</button>
+  </div>
+  <div id="info"></div>
+</div>
+<div id="main">
+  <div id="view"></div>
+  <svg id="plot" xmlns="http://www.w3.org/2000/svg"></svg>
+</div>
+<script type="application/json" id="allgrasp-result">@RESULT@</script>
+<script>@THREE@</script>
+<script>
+)page";
+
+// The viewer itself. Forward kinematics follows finger_frames() (GraspFormulation.cpp).
+constexpr const char* kPageScript = R"page((function () {
+  'use strict';
+  const R = JSON.parse(document.getElementById('allgrasp-result').textContent);
+  const status = document.getElementById('status');
+  const angleUnit = R.units && R.units.angle === 'deg' ? Math.PI / 180 : 1;
+  const fingers = {};
+  R.hand.fingers.forEach(function (f) { fingers[f.name] = f; });
+  const contactFingers = R.contacts.map(function (c) { return c.finger; });
+  const v3 = function (a) { return new THREE.Vector3(a[0], a[1], a[2]); };
+
+  // What can be shown: every traced curve (a path of configurations), then every solution box.
+  const items = [];
+  (R.components || []).forEach(function (c, i) {
+    if (c.path && c.path.length)
+      items.push({id: 'curve' + i, label: 'curve ' + i + ' (' + c.path.length + ' points' +
+                  (c.closed ? ', closed' : '') + ')', frames: c.path, component: c});
+  });
+  R.solutions.forEach(function (s, i) {
+    items.push({id: 'solution' + i, label: 'solution ' + i + (s.certified ? ' (certified)' : ''),
+                frames: [s], solution: s});
+  });
+
+  // The page state can be set from the URL (?item=curve0&pos=0.5, or the same after '#'), so
+  // that a headless browser can take pictures of given positions.
+  const params = new URLSearchParams(location.search.slice(1) + '&' + location.hash.slice(1));
+
+  // Forward kinematics, the conventions of finger_frames() (GraspFormulation.cpp): r2 is r0
+  // turned about r1 by phi1; p2 is r1 turned about r2 by phi2; p3 is p2 turned by phi3 and p4
+  // is p3 turned by phi4, both about r2. The tip point is (r2, p4, r2 x p4) tip.
+  function fingerPoints(f, angles) {
+    const phi = angles.map(function (a) { return a * angleUnit; });
+    const r1 = v3(f.abduction_axis).normalize();
+    const r2 = v3(f.zero_flexion_axis).normalize().applyAxisAngle(r1, phi[0]).normalize();
+    const p2 = r1.clone().applyAxisAngle(r2, phi[1]);
+    const p3 = p2.clone().applyAxisAngle(r2, phi[2]);
+    const p4 = p3.clone().applyAxisAngle(r2, phi[3]);
+    const base = v3(f.base);
+    const knuckle = base.clone().addScaledVector(p2, f.phalanges[0]);
+    const last = knuckle.clone().addScaledVector(p3, f.phalanges[1]);
+    const t4 = r2.clone().cross(p4);
+    const tip = last.clone().addScaledVector(r2, f.tip[0]).addScaledVector(p4, f.tip[1])
+                    .addScaledVector(t4, f.tip[2]);
+    return [base, knuckle, last, tip];
+  }
+
+  function poseMatrix(T) {
+    const m = new THREE.Matrix4();
+    m.set(T[0][0], T[0][1], T[0][2], T[0][3], T[1][0], T[1][1], T[1][2], T[1][3],
+          T[2][0], T[2][1], T[2][2], T[2][3], T[3][0], T[3][1], T[3][2], T[3][3]);
+    return m;
+  }
+
+  // The size of things: a fraction of the hand's typical phalanx.
+  let phalanx = 0;
+  R.hand.fingers.forEach(function (f) { phalanx += (f.phalanges[0] + f.phalanges[1]) / 2; });
+  phalanx = phalanx / Math.max(1, R.hand.fingers.length) || 1;
+  const radius = 0.12 * phalanx;
+
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+  } catch (e) {
+    status.textContent = 'This browser cannot draw WebGL: ' + e.message;
+    return;
+  }
+  const view = document.getElementById('view');
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setClearColor(0xffffff, 1);
+  view.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.add(new THREE.AmbientLight(0xffffff, 0.45));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.75);
+  scene.add(sun);
+  const camera = new THREE.PerspectiveCamera(40, 1, phalanx * 0.01, phalanx * 1000);
+  const hand = new THREE.Group();
+  scene.add(hand);
+
+  const unitCylinder = new THREE.CylinderBufferGeometry(1, 1, 1, 20);
+  const unitSphere = new THREE.SphereBufferGeometry(1, 20, 14);
+  const palmMaterial = new THREE.MeshPhongMaterial({color: 0x8a8f98});
+  const contactMaterial = new THREE.MeshPhongMaterial({color: 0xd62728});
+  const fingerMaterials = R.hand.fingers.map(function (f, i) {
+    return new THREE.MeshPhongMaterial({color: new THREE.Color().setHSL(
+        0.58 + 0.5 * i / Math.max(1, R.hand.fingers.length), 0.55, 0.5)});
+  });
+  const up = new THREE.Vector3(0, 1, 0);
+
+  function sphere(at, r, material) {
+    const m = new THREE.Mesh(unitSphere, material);
+    m.position.copy(at);
+    m.scale.setScalar(r);
+    hand.add(m);
+  }
+  function capsule(a, b, r, material) {
+    const d = b.clone().sub(a);
+    const length = d.length();
+    if (length > 0) {
+      const m = new THREE.Mesh(unitCylinder, material);
+      m.position.copy(a).addScaledVector(d, 0.5);
+      m.quaternion.setFromUnitVectors(up, d.clone().normalize());
+      m.scale.set(r, length, r);
+      hand.add(m);
+    }
+    sphere(a, r, material);
+    sphere(b, r, material);
+  }
+
+  // The palm: a slab under the finger bases and the palm origin.
+  function drawPalm() {
+    const box = new THREE.Box3();
+    box.expandByPoint(new THREE.Vector3(0, 0, 0));
+    R.hand.fingers.forEach(function (f) { box.expandByPoint(v3(f.base)); });
+    const size = box.getSize(new THREE.Vector3());
+    const thin = 0.25 * phalanx;
+    const m = new THREE.Mesh(new THREE.BoxBufferGeometry(1, 1, 1), palmMaterial);
+    m.scale.set(Math.max(size.x, thin), Math.max(size.y, thin), Math.max(size.z, thin));
+    box.getCenter(m.position);
+    hand.add(m);
+    R.hand.fingers.forEach(function (f) { sphere(v3(f.base), 1.2 * radius, palmMaterial); });
+  }
+
+  function clearHand() {
+    while (hand.children.length) {
+      const c = hand.children.pop();
+      if (c.geometry && c.geometry !== unitCylinder && c.geometry !== unitSphere &&
+          !(c instanceof THREE.ArrowHelper))
+        c.geometry.dispose();
+    }
+  }
+
+  // Every point of a configuration (hand and contacts), for framing the camera.
+  function framePoints(frame) {
+    const points = [new THREE.Vector3(0, 0, 0)];
+    contactFingers.forEach(function (name) {
+      if (fingers[name] && frame.joints[name])
+        Array.prototype.push.apply(points, fingerPoints(fingers[name], frame.joints[name]));
+    });
+    R.hand.fingers.forEach(function (f) { points.push(v3(f.base)); });
+    const M = poseMatrix(frame.object_pose);
+    R.contacts.forEach(function (c) { points.push(v3(c.point).applyMatrix4(M)); });
+    return points;
+  }
+
+  function drawFrame(frame) {
+    clearHand();
+    drawPalm();
+    contactFingers.forEach(function (name, k) {
+      const f = fingers[name];
+      const index = R.hand.fingers.indexOf(f);
+      const p = fingerPoints(f, frame.joints[name]);
+      const material = fingerMaterials[index];
+      capsule(p[0], p[1], radius, material);
+      capsule(p[1], p[2], 0.9 * radius, material);
+      capsule(p[2], p[3], 0.8 * radius, material);
+    });
+    const M = poseMatrix(frame.object_pose);
+    R.contacts.forEach(function (c) {
+      const at = v3(c.point).applyMatrix4(M);
+      const normal = v3(c.normal).transformDirection(M);
+      sphere(at, 0.6 * radius, contactMaterial);
+      hand.add(new THREE.ArrowHelper(normal, at, 1.2 * phalanx, 0xd62728, 0.3 * phalanx,
+                                     0.15 * phalanx));
+    });
+    const axes = new THREE.AxesHelper(0.8 * phalanx);
+    axes.applyMatrix(M);
+    hand.add(axes);
+  }
+
+  // A camera orbiting the centre of the current item; drag to turn, wheel to zoom.
+  const orbit = {azimuth: 0.9, elevation: 0.5, distance: 1, centre: new THREE.Vector3()};
+  function placeCamera() {
+    const e = orbit.elevation, a = orbit.azimuth;
+    camera.position.set(Math.cos(e) * Math.cos(a), Math.cos(e) * Math.sin(a), Math.sin(e))
+        .multiplyScalar(orbit.distance).add(orbit.centre);
+    camera.up.set(0, 0, 1);
+    camera.lookAt(orbit.centre);
+    sun.position.copy(camera.position).add(new THREE.Vector3(0, 0, orbit.distance));
+  }
+  function frameCamera(item) {
+    const box = new THREE.Box3();
+    const stride = Math.max(1, Math.floor(item.frames.length / 100));
+    for (let k = 0; k < item.frames.length; k += stride)
+      framePoints(item.frames[k]).forEach(function (p) { box.expandByPoint(p); });
+    const sphereBound = box.getBoundingSphere(new THREE.Sphere());
+    orbit.centre.copy(sphereBound.center);
+    // Far enough that the bounding sphere fits the narrower of the two fields of view.
+    const half = Math.min(camera.fov, camera.fov * camera.aspect) * Math.PI / 360;
+    orbit.distance = 1.05 * (sphereBound.radius + 0.5 * phalanx) / Math.sin(half);
+    placeCamera();
+  }
+  let drag = null;
+  renderer.domElement.addEventListener('pointerdown', function (e) { drag = [e.clientX, e.clientY]; });
+  window.addEventListener('pointerup', function () { drag = null; });
+  window.addEventListener('pointermove', function (e) {
+    if (!drag) return;
+    orbit.azimuth -= 0.01 * (e.clientX - drag[0]);
+    orbit.elevation = Math.max(-1.5, Math.min(1.5, orbit.elevation + 0.01 * (e.clientY - drag[1])));
+    drag = [e.clientX, e.clientY];
+    placeCamera();
+    render();
+  });
+  renderer.domElement.addEventListener('wheel', function (e) {
+    e.preventDefault();
+    orbit.distance *= Math.exp(0.001 * e.deltaY);
+    placeCamera();
+    render();
+  }, {passive: false});
+
+  function resize() {
+    const w = view.clientWidth || 400, h = view.clientHeight || 300;
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  function render() { renderer.render(scene, camera); }
+
+  // The joint angles along a path, in degrees, with the current position and the points at
+  // a joint limit.
+  const plot = document.getElementById('plot');
+  function drawPlot(item, index) {
+    const ns = 'http://www.w3.org/2000/svg';
+    while (plot.firstChild) plot.removeChild(plot.firstChild);
+    if (item.frames.length < 2) { plot.style.display = 'none'; return; }
+    plot.style.display = '';
+    const W = 600, H = 220, left = 40, right = 10, top = 16, bottom = 22;
+    plot.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
+    const degrees = angleUnit * 180 / Math.PI;
+    let lo = Infinity, hi = -Infinity;
+    item.frames.forEach(function (f) {
+      contactFingers.forEach(function (n) {
+        f.joints[n].forEach(function (a) { lo = Math.min(lo, a * degrees); hi = Math.max(hi, a * degrees); });
+      });
+    });
+    if (!(hi > lo)) { hi = lo + 1; lo -= 1; }
+    const last = item.frames.length - 1;
+    const x = function (k) { return left + (W - left - right) * k / last; };
+    const y = function (a) { return top + (H - top - bottom) * (1 - (a - lo) / (hi - lo)); };
+    function add(tag, attributes, text) {
+      const e = document.createElementNS(ns, tag);
+      for (const k in attributes) e.setAttribute(k, attributes[k]);
+      if (text !== undefined) e.textContent = text;
+      plot.appendChild(e);
+      return e;
+    }
+    add('text', {x: left, y: 12, 'font-size': 11}, 'joint angles (deg) along the path');
+    add('text', {x: 2, y: y(hi) + 4, 'font-size': 10}, hi.toFixed(0));
+    add('text', {x: 2, y: y(lo), 'font-size': 10}, lo.toFixed(0));
+    add('line', {x1: left, y1: y(lo), x2: W - right, y2: y(lo), stroke: '#999'});
+    contactFingers.forEach(function (n) {
+      const colour = '#' + fingerMaterials[R.hand.fingers.indexOf(fingers[n])].color.getHexString();
+      for (let q = 0; q < 4; ++q) {
+        const points = item.frames.map(function (f, k) {
+          return x(k).toFixed(1) + ',' + y(f.joints[n][q] * degrees).toFixed(1);
+        }).join(' ');
+        add('polyline', {points: points, fill: 'none', stroke: colour, 'stroke-width': 1.5,
+                         'stroke-dasharray': ['', '6 2', '2 2', '8 2 2 2'][q]},
+            undefined).appendChild(document.createElementNS(ns, 'title')).textContent =
+            n + ' phi' + (q + 1);
+      }
+    });
+    item.frames.forEach(function (f, k) {
+      (f.at_limit || []).forEach(function (l) {
+        add('circle', {cx: x(k), cy: y(f.joints[l.finger][l.joint - 1] * degrees), r: 3,
+                       fill: '#d62728'});
+      });
+    });
+    add('line', {x1: x(index), y1: top, x2: x(index), y2: H - bottom, stroke: '#000',
+                 'stroke-width': 1});
+  }
+
+  const list = document.getElementById('items');
+  const slider = document.getElementById('position');
+  const play = document.getElementById('play');
+  const info = document.getElementById('info');
+  const controls = document.getElementById('controls');
+  let current = null;
+
+  function show(position) {
+    const last = current.frames.length - 1;
+    const index = Math.max(0, Math.min(last, Math.round(position * last)));
+    const frame = current.frames[index];
+    drawFrame(frame);
+    drawPlot(current, index);
+    let text = current.label + (last > 0 ? ', point ' + index + ' of ' + (last + 1) : '');
+    contactFingers.forEach(function (n) {
+      text += '\n' + n + ': ' + frame.joints[n].map(function (a) {
+        return (a * angleUnit * 180 / Math.PI).toFixed(1);
+      }).join(', ') + ' deg';
+    });
+    if (frame.at_limit && frame.at_limit.length)
+      text += '\nat a limit: ' + frame.at_limit.map(function (l) {
+        return l.finger + ' phi' + l.joint + ' ' + l.side;
+      }).join(', ');
+    if (current.component && current.component.branch_points &&
+        current.component.branch_points.indexOf(index) >= 0)
+      text += '\nbranch point';
+    info.textContent = text;
+    render();
+  }
+
+  function select(item, position) {
+    current = item;
+    list.value = item.id;
+    controls.style.display = item.frames.length > 1 ? '' : 'none';
+    slider.value = Math.round(1000 * position);
+    frameCamera(item);
+    show(position);
+  }
+
+  items.forEach(function (item) {
+    const o = document.createElement('option');
+    o.value = item.id;
+    o.textContent = item.label;
+    list.appendChild(o);
+  });
+  list.addEventListener('change', function () {
+    select(items.find(function (i) { return i.id === list.value; }), 0);
+  });
+  slider.addEventListener('input', function () { show(slider.value / 1000); });
+  let playing = false, lastTime = 0;
+  function step(time) {
+    if (!playing) return;
+    const dt = lastTime ? (time - lastTime) / 1000 : 0;
+    lastTime = time;
+    let p = slider.value / 1000 + dt / 10;
+    if (p > 1) p -= 1;
+    slider.value = Math.round(1000 * p);
+    show(p);
+    requestAnimationFrame(step);
+  }
+  play.addEventListener('click', function () {
+    playing = !playing;
+    play.textContent = playing ? 'pause' : 'play';
+    lastTime = 0;
+    if (playing) requestAnimationFrame(step);
+  });
+  window.addEventListener('resize', function () { resize(); render(); });
+
+  resize();
+  if (!items.length) {
+    status.textContent = 'The result has no solution to show.';
+    return;
+  }
+  const wanted = items.find(function (i) { return i.id === params.get('item'); }) || items[0];
+  const position = Math.max(0, Math.min(1, parseFloat(params.get('pos')) || 0));
+  select(wanted, position);
+  status.textContent = R.status + ', dimension ' + R.dimension + ', ' + R.solutions.length +
+                       ' solution boxes, ' + (R.components || []).length + ' components';
+  document.title = document.title + ' (ready)';
+})();
+)page";
+
+constexpr const char* kPageTail = R"page(</script>
+</body>
+</html>
+)page";
+
+std::string field_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  const nlohmann::json& member(const nlohmann::json& object, const std::string& parent,
+                               const std::string& key) const {
+    if (!object.is_object()) fail(parent, "expected an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(field_path(parent, key), "missing");
+    return *it;
+  }
+  const nlohmann::json& array(const nlohmann::json& object, const std::string& parent,
+                              const std::string& key) const {
+    const nlohmann::json& a = member(object, parent, key);
+    if (!a.is_array()) fail(field_path(parent, key), "expected an array");
+    return a;
+  }
+  void numbers(const nlohmann::json& object, const std::string& parent, const std::string& key,
+               std::size_t count) const {
+    const nlohmann::json& a = member(object, parent, key);
+    const std::string where = field_path(parent, key);
+    if (!a.is_array() || a.size() != count)
+      fail(where, "expected " + std::to_string(count) + " numbers");
+    for (const auto& x : a)
+      if (!x.is_number()) fail(where, "expected " + std::to_string(count) + " numbers");
+  }
+  void string(const nlohmann::json& object, const std::string& parent,
+              const std::string& key) const {
+    if (!member(object, parent, key).is_string())
+      fail(field_path(parent, key), "expected a string");
+  }
+  void pose(const nlohmann::json& object, const std::string& parent) const {
+    const nlohmann::json& rows = member(object, parent, "object_pose");
+    const std::string where = field_path(parent, "object_pose");
+    if (!rows.is_array() || rows.size() != 4) fail(where, "expected a 4x4 matrix");
+    for (const auto& row : rows) {
+      if (!row.is_array() || row.size() != 4) fail(where, "expected a 4x4 matrix");
+      for (const auto& x : row)
+        if (!x.is_number()) fail(where, "expected a 4x4 matrix of numbers");
+    }
+  }
+  // Joints {finger: [4 numbers]} for every finger of the grasp, and the object pose.
+  void configuration(const nlohmann::json& c, const std::string& where,
+                     const std::vector<std::string>& grasp_fingers) const {
+    const nlohmann::json& joints = member(c, where, "joints");
+    for (const auto& name : grasp_fingers) numbers(joints, field_path(where, "joints"), name, 4);
+    pose(c, where);
+  }
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw InputError(file_, "field '" + where + "': " + what);
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string indexed(const std::string& name, std::size_t k) {
+  return name + "[" + std::to_string(k) + "]";
+}
+
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+std::string default_three_js_path() { return "/usr/share/javascript/three/three.min.js"; }
+
+void check_viewer_input(const nlohmann::json& result, const std::string& file) {
+  const Checker check(file);
+  if (!result.is_object())
+    check.fail("", "expected a JSON object (the output of 'allgrasp grasp')");
+  const nlohmann::json& hand = check.member(result, "", "hand");
+  const nlohmann::json& hand_fingers = check.array(hand, "hand", "fingers");
+  std::vector<std::string> known;
+  for (std::size_t k = 0; k < hand_fingers.size(); ++k) {
+    const std::string where = indexed("hand.fingers", k);
+    const nlohmann::json& f = hand_fingers[k];
+    check.string(f, where, "name");
+    for (const char* key : {"base", "abduction_axis", "zero_flexion_axis", "tip"})
+      check.numbers(f, where, key, 3);
+    check.numbers(f, where, "phalanges", 2);
+    known.push_back(f["name"].get<std::string>());
+  }
+  const nlohmann::json& contacts = check.array(result, "", "contacts");
+  std::vector<std::string> grasp_fingers;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const std::string where = indexed("contacts", k);
+    check.string(contacts[k], where, "finger");
+    check.numbers(contacts[k], where, "point", 3);
+    check.numbers(contacts[k], where, "normal", 3);
+    const std::string name = contacts[k]["finger"].get<std::string>();
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      check.fail(field_path(where, "finger"), "'" + name + "' is not a finger of 'hand'");
+    grasp_fingers.push_back(name);
+  }
+  const nlohmann::json& solutions = check.array(result, "", "solutions");
+  for (std::size_t k = 0; k < solutions.size(); ++k)
+    check.configuration(solutions[k], indexed("solutions", k), grasp_fingers);
+  if (result.contains("components")) {
+    const nlohmann::json& components = check.array(result, "", "components");
+    for (std::size_t c = 0; c < components.size(); ++c) {
+      const std::string where = indexed("components", c);
+      if (!components[c].contains("path")) continue;
+      const nlohmann::json& path = check.array(components[c], where, "path");
+      for (std::size_t p = 0; p < path.size(); ++p)
+        check.configuration(path[p], indexed(field_path(where, "path"), p), grasp_fingers);
+    }
+  }
+  if (result.contains("units")) {
+    const nlohmann::json& units = result["units"];
+    if (units.contains("angle") && !(units["angle"] == "deg" || units["angle"] == "rad"))
+      check.fail("units.angle", "expected \"deg\" or \"rad\"");
+  }
+}
+
+std::string viewer_page(const nlohmann::json& result, const std::string& three_js,
+                        const std::string& title) {
+  // Inside a script element only "</" (a closing tag) and "<!--" matter; JSON allows "\/".
+  std::string data = result.dump();
+  replace(data, "</", "<\\/");
+  replace(data, "<!--", "<\\u0021--");
+  std::string escaped_title;
+  for (char c : title) {
+    if (c == '<')
+      escaped_title += "&lt;";
+    else if (c == '>')
+      escaped_title += "&gt;";
+    else if (c == '&')
+      escaped_title += "&amp;";
+    else
+      escaped_title += c;
+  }
+  std::string head = kPageHead;
+  replace(head, "@TITLE@", escaped_title);
+  // Filled last: neither the data nor three.js may be searched for placeholders.
+  const std::size_t result_at = head.find("@RESULT@");
+  const std::size_t three_at = head.find("@THREE@");
+  return head.substr(0, result_at) + data + head.substr(result_at + 8, three_at - result_at - 8) +
+         three_js + head.substr(three_at + 7) + kPageScript + kPageTail;
+}
+
+std::string viewer_page_from_file(const std::string& result_file,
+                                  const std::string& three_js_path) {
+  std::ifstream in(result_file);
+  if (!in) throw InputError(result_file, "cannot read the file");
+  nlohmann::json result;
+  try {
+    result = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(result_file, std::string("malformed JSON: ") + e.what());
+  }
+  check_viewer_input(result, result_file);
+  std::ifstream three(three_js_path);
+  if (!three)
+    throw InputError(three_js_path,
+                     "cannot read three.js (install the Debian package libjs-three, or give "
+                     "--three PATH to three.min.js)");
+  std::ostringstream text;
+  text << three.rdbuf();
+  if (text.str().find("REVISION") == std::string::npos)
+    throw InputError(three_js_path, "this does not look like three.js");
+  return viewer_page(result, text.str(), "allgrasp: " + result_file);
+}
+
+}  // namespace allgrasp

@@ -1,0 +1,189 @@
+// `allgrasp view` in a real browser: a page for a curve result (built here from a planted path
+// of configurations, so that no solve is needed) is opened in headless Chromium at two slider
+// positions (set through the URL); the screenshots must show the hand (enough non-background
+// pixels in the 3D view) and show it moved (the two pictures differ there).
+#include <gtest/gtest.h>
+#include <png.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* kChromium = "/usr/bin/chromium";
+const char* kThree = "/usr/share/javascript/three/three.min.js";
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run(const std::string& command) {
+  const int raw = std::system(command.c_str());
+  return raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+struct Picture {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  const unsigned char* at(int x, int y) const { return &rgba[4 * (y * width + x)]; }
+};
+
+// libpng's simplified API: any PNG to 8-bit RGBA.
+Picture read_png(const fs::path& path) {
+  Picture p;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return p;
+  image.format = PNG_FORMAT_RGBA;
+  std::vector<unsigned char> buffer(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, buffer.data(), 0, nullptr)) {
+    png_image_free(&image);
+    return p;
+  }
+  p.width = static_cast<int>(image.width);
+  p.height = static_cast<int>(image.height);
+  p.rgba = std::move(buffer);
+  return p;
+}
+
+// A three-finger hand (abduction about z, flexion starting along y) and a path of 40
+// configurations: the fingers close while the object moves up.
+json planted_curve_result() {
+  json fingers = json::array();
+  const double x[3] = {-30, 0, 30};
+  for (int k = 0; k < 3; ++k)
+    fingers.push_back({{"name", "finger" + std::to_string(k)},
+                       {"base", {x[k], 0, 0}},
+                       {"abduction_axis", {0, 0, 1}},
+                       {"zero_flexion_axis", {1, 0, 0}},
+                       {"phalanges", {45, 30}},
+                       {"tip", {0, 20, -8}},
+                       {"tip_normal", {0, 0, -1}},
+                       {"limits", {{-20, 20}, {0, 90}, {0, 90}, {0, 90}}}});
+  json contacts = json::array();
+  for (int k = 0; k < 3; ++k)
+    contacts.push_back(
+        {{"finger", "finger" + std::to_string(k)}, {"point", {x[k], 0, 0}}, {"normal", {0, 0, 1}}});
+  json path = json::array();
+  const int points = 40;
+  for (int p = 0; p < points; ++p) {
+    const double t = p / (points - 1.0);
+    json joints = json::object();
+    for (int k = 0; k < 3; ++k)
+      joints["finger" + std::to_string(k)] = {10.0 * (k - 1) * t, 10 + 60 * t, 10 + 50 * t,
+                                              5 + 40 * t};
+    json at_limit = json::array();
+    if (p == points - 1)
+      at_limit.push_back({{"finger", "finger0"}, {"joint", 2}, {"side", "upper"}});
+    path.push_back({{"joints", joints},
+                    {"object_pose",
+                     {{1, 0, 0, 0}, {0, 1, 0, 60 - 20 * t}, {0, 0, 1, 40 + 30 * t}, {0, 0, 0, 1}}},
+                    {"arc_length", t},
+                    {"at_limit", at_limit}});
+  }
+  json solutions = json::array();
+  for (int p = 0; p < points; p += 13)
+    solutions.push_back({{"box", json::object()},
+                         {"certified", false},
+                         {"component", 0},
+                         {"joints", path[p]["joints"]},
+                         {"object_pose", path[p]["object_pose"]}});
+  return {{"status", "complete"},
+          {"dimension", 1},
+          {"units", {{"length", "mm"}, {"angle", "deg"}}},
+          {"hand", {{"name", "planted"}, {"fingers", fingers}}},
+          {"contacts", contacts},
+          {"solutions", solutions},
+          {"components",
+           {{{"kind", "curve"},
+             {"boxes", {0, 1, 2, 3}},
+             {"path", path},
+             {"closed", false},
+             {"branch_points", json::array()}}}},
+          {"stats", json::object()}};
+}
+
+class ViewerBrowser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("allgrasp-browser-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  // Headless Chromium (software WebGL, no X, root needs --no-sandbox) takes a screenshot.
+  Picture screenshot(const fs::path& page, const std::string& query, const std::string& name) {
+    const fs::path png = dir_ / (name + ".png");
+    const std::string command =
+        "/usr/bin/timeout 90 " + std::string(kChromium) +
+        " --headless --no-sandbox --disable-gpu-sandbox --use-angle=swiftshader"
+        " --enable-unsafe-swiftshader --hide-scrollbars --window-size=1000,700"
+        " --virtual-time-budget=5000 --user-data-dir=" +
+        quoted((dir_ / ("profile-" + name)).string()) + " --screenshot=" + quoted(png.string()) +
+        " " + quoted("file://" + page.string() + "?" + query) + " > " +
+        quoted((dir_ / (name + ".log")).string()) + " 2>&1";
+    EXPECT_EQ(run(command), 0) << command;
+    return read_png(png);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ViewerBrowser, DrawsTheHandAndMovesItAlongTheCurve) {
+  ASSERT_TRUE(fs::exists(kChromium)) << "install the Debian package chromium";
+  ASSERT_TRUE(fs::exists(kThree)) << "install the Debian package libjs-three";
+  const fs::path result = dir_ / "curve.json", page = dir_ / "page.html";
+  std::ofstream(result) << planted_curve_result().dump(1);
+  ASSERT_EQ(run(quoted(ALLGRASP_BINARY) + " view " + quoted(result.string()) + " -o " +
+                quoted(page.string())),
+            0);
+  ASSERT_TRUE(fs::exists(page));
+
+  const Picture start = screenshot(page, "item=curve0&pos=0.05", "start");
+  const Picture end = screenshot(page, "item=curve0&pos=0.95", "end");
+  ASSERT_GT(start.width, 0) << "no screenshot";
+  ASSERT_EQ(start.width, end.width);
+  ASSERT_EQ(start.height, end.height);
+
+  // The 3D view: right of the 300-pixel side panel, above the 220-pixel plot.
+  const int x0 = 310, x1 = start.width - 10, y0 = 10, y1 = start.height - 230;
+  long drawn = 0, moved = 0, total = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* a = start.at(x, y);
+      const unsigned char* b = end.at(x, y);
+      ++total;
+      if (a[0] < 235 || a[1] < 235 || a[2] < 235) ++drawn;
+      if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30) ++moved;
+    }
+  // The hand and the object cover a good part of the framed view; a blank (failed WebGL) or
+  // frozen page does not.
+  EXPECT_GT(drawn, total / 50) << drawn << " of " << total << " pixels drawn";
+  EXPECT_GT(moved, total / 200) << moved << " of " << total << " pixels changed";
+
+  // The plot under the view shows the joint curves (coloured, not grey, pixels).
+  long coloured = 0;
+  for (int y = start.height - 215; y < start.height - 5; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* a = start.at(x, y);
+      if (std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]}) > 60) ++coloured;
+    }
+  EXPECT_GT(coloured, 200) << "the joint plot is missing";
+}
+
+}  // namespace
