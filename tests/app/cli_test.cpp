@@ -356,3 +356,73 @@ TEST_F(Cli, SubnormalBoundsAreWritten) {
   EXPECT_GE(hi, 0.0);
   EXPECT_LT(hi - lo, 1e-300);
 }
+
+TEST_F(Cli, SolveReportsComponents) {
+  // Two isolated roots: two point components, each solution naming its own.
+  const Outcome r = solve(write("circle.mbx", kCircleLine));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j.at("components").size(), 2u) << r.out;
+  std::vector<int> owners;
+  for (const auto& c : j["components"]) {
+    EXPECT_EQ(c.at("kind"), "point");
+    ASSERT_EQ(c.at("boxes").size(), 1u);
+    owners.push_back(c["boxes"][0]);
+  }
+  for (int c = 0; c < 2; ++c) EXPECT_EQ(j["solutions"][owners[c]].at("component"), c);
+
+  // The unit circle alone, covered by boxes of width 0.05: one closed curve.
+  const Outcome curve = solve(write("ring.mbx",
+                                    "Variables\n  x in [-2, 2];\n  y in [-2, 2];\n"
+                                    "Constraints\n  x^2 + y^2 = 1;\nend\n"),
+                              "--sigma 0.05");
+  ASSERT_EQ(curve.status, 0) << curve.err;
+  const json k = json::parse(curve.out);
+  ASSERT_EQ(k.at("components").size(), 1u);
+  EXPECT_EQ(k["components"][0].at("kind"), "curve");
+  EXPECT_EQ(k["components"][0].at("boxes").size(), k.at("solutions").size());
+}
+
+// `view` refuses bad input with exit status 2 and one line naming the file (and the field).
+TEST_F(Cli, ViewRefusesBadInput) {
+  auto view = [&](const fs::path& file) {
+    return run("view " + quoted(file.string()) + " -o " + quoted((dir_ / "page.html").string()));
+  };
+  auto check = [&](const Outcome& r, const std::string& file, const std::string& phrase) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(phrase), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  check(view(dir_ / "absent.json"), "absent.json", "cannot read");
+  check(view(write("bad.json", "{\"hand\": [1, 2")), "bad.json", "malformed JSON");
+  const std::string finger =
+      "{\"name\": \"index\", \"base\": [0, 0, 0], \"abduction_axis\": [0, 0, 1],"
+      " \"zero_flexion_axis\": [1, 0, 0], \"phalanges\": [40, 30], \"tip\": [0, 10, 0]}";
+  const std::string pose = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+  check(view(write("nohand.json", "{\"solutions\": []}")), "nohand.json", "field 'hand': missing");
+  check(view(write("nobase.json", "{\"hand\": {\"fingers\": [{\"name\": \"index\"}]}}")),
+        "nobase.json", "field 'hand.fingers[0].base'");
+  check(view(write("nojoints.json", "{\"hand\": {\"fingers\": [" + finger +
+                                        "]}, \"contacts\": [{\"finger\": \"index\", \"point\": "
+                                        "[0,0,0], \"normal\": [0,0,1]}], \"solutions\": "
+                                        "[{\"object_pose\": " +
+                                        pose + ", \"joints\": {\"index\": [0, 1, 2]}}]}")),
+        "nojoints.json", "field 'solutions[0].joints.index': expected 4 numbers");
+  // A good file and a missing three.js.
+  const fs::path good = write("good.json", "{\"hand\": {\"fingers\": [" + finger +
+                                               "]}, \"contacts\": [{\"finger\": \"index\", "
+                                               "\"point\": [0,0,0], \"normal\": [0,0,1]}], "
+                                               "\"solutions\": [{\"object_pose\": " +
+                                               pose + ", \"joints\": {\"index\": [0, 1, 2, 3]}}]}");
+  check(run("view " + quoted(good.string()) + " -o " + quoted((dir_ / "p.html").string()) +
+            " --three " + quoted((dir_ / "no-three.js").string())),
+        "no-three.js", "libjs-three");
+  if (fs::exists("/usr/share/javascript/three/three.min.js")) {
+    const Outcome ok = view(good);
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    const std::string page = read_text(dir_ / "page.html");
+    EXPECT_NE(page.find("REVISION"), std::string::npos);     // three.js is inlined
+    EXPECT_EQ(page.find("<script src"), std::string::npos);  // and nothing is fetched
+  }
+}

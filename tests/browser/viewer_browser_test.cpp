@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "allgrasp/hand/GraspFormulation.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -141,6 +143,22 @@ class ViewerBrowser : public ::testing::Test {
     return read_png(png);
   }
 
+  // The page's DOM after its script ran.
+  std::string dom(const fs::path& page, const std::string& query) {
+    const fs::path out = dir_ / "dom.html";
+    const std::string command =
+        "/usr/bin/timeout 90 " + std::string(kChromium) +
+        " --headless --no-sandbox --disable-gpu-sandbox --use-angle=swiftshader"
+        " --enable-unsafe-swiftshader --window-size=1000,700 --virtual-time-budget=5000"
+        " --user-data-dir=" +
+        quoted((dir_ / "profile-dom").string()) + " --dump-dom " +
+        quoted("file://" + page.string() + "?" + query) + " > " + quoted(out.string()) + " 2> " +
+        quoted((dir_ / "dom.log").string());
+    EXPECT_EQ(run(command), 0) << command;
+    std::ifstream in(out);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
   fs::path dir_;
 };
 
@@ -184,6 +202,55 @@ TEST_F(ViewerBrowser, DrawsTheHandAndMovesItAlongTheCurve) {
       if (std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]}) > 60) ++coloured;
     }
   EXPECT_GT(coloured, 200) << "the joint plot is missing";
+}
+
+// The page's forward kinematics (JavaScript) against finger_frames(): the fingertip-contact
+// gap it reports for a path point is the one the library computes.
+TEST_F(ViewerBrowser, PageKinematicsAgreeWithTheLibrary) {
+  ASSERT_TRUE(fs::exists(kChromium)) << "install the Debian package chromium";
+  const json result = planted_curve_result();
+  const fs::path file = dir_ / "curve.json", page = dir_ / "page.html";
+  std::ofstream(file) << result.dump(1);
+  ASSERT_EQ(run(quoted(ALLGRASP_BINARY) + " view " + quoted(file.string()) + " -o " +
+                quoted(page.string())),
+            0);
+  const json& path = result["components"][0]["path"];
+  const int index = 20;  // pos = 0.5 of 40 points: Math.round(19.5)
+  const json& point = path[index];
+  double expected = 0;
+  for (const auto& f : result["hand"]["fingers"]) {
+    allgrasp::FingerModel m;
+    auto vec = [](const json& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
+    m.base = vec(f["base"]);
+    m.abduction_axis = vec(f["abduction_axis"]);
+    m.zero_flexion_axis = vec(f["zero_flexion_axis"]);
+    m.proximal = f["phalanges"][0];
+    m.middle = f["phalanges"][1];
+    m.tip = vec(f["tip"]);
+    std::array<double, 4> phi{};
+    const std::string name = f["name"];
+    for (int q = 0; q < 4; ++q) phi[q] = point["joints"][name][q].get<double>() * M_PI / 180;
+    const allgrasp::FingerFrames fr = allgrasp::finger_frames(m, phi);
+    Eigen::Matrix3d distal;
+    distal << fr.r2, fr.p4, fr.r2.cross(fr.p4);
+    const Eigen::Vector3d tip = m.base + m.proximal * fr.p2 + m.middle * fr.p3 + distal * m.tip;
+    Eigen::Matrix4d T;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) T(r, c) = point["object_pose"][r][c];
+    for (const auto& c : result["contacts"])
+      if (c["finger"] == name) {
+        const Eigen::Vector3d contact =
+            T.topLeftCorner<3, 3>() * vec(c["point"]) + T.topRightCorner<3, 1>();
+        expected = std::max(expected, (tip - contact).norm());
+      }
+  }
+  const std::string text = dom(page, "item=curve0&pos=0.5");
+  const std::string label = "largest fingertip-contact gap: ";
+  const std::size_t at = text.find(label);
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 2000);
+  const double shown = std::stod(text.substr(at + label.size()));
+  EXPECT_NEAR(shown, expected, 1e-4 * expected) << "point " << index;
+  EXPECT_GT(expected, 1.0);  // a gap that tells conventions apart
 }
 
 }  // namespace

@@ -151,12 +151,12 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
   const SolveResult result = solve_input(grasp_file, lifted, options);
   // A curve's points every box width by default: as fine as the cover resolves it. A joint
-  // counts as at its limit within two box widths (the cover's resolution of cosine and sine).
+  // counts as at its limit within one box width (the cover's resolution of cosine and sine).
   const SolutionAnalysis analysis = analyse_solutions(
       f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
       paths.spacing > 0 ? paths.spacing : options.sigma);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result),
-                               analysis, 2 * options.sigma);
+                               analysis, options.sigma);
   write_output(json_path, json.dump(1) + "\n");
   if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",

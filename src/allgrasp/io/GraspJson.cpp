@@ -118,10 +118,12 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
           for (int q = 0; q < 4; ++q) {
             const double phi = into_limits(config.joints[i][q], m.limits[q]);
             angles.push_back(phi / angle_unit);
-            for (const auto& [side, bound] :
-                 {std::pair{"lower", m.limits[q].lo()}, std::pair{"upper", m.limits[q].hi()}})
-              if (std::abs(std::remainder(phi - bound, 2 * M_PI)) <= limit_tolerance)
-                at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", side}});
+            // At a limit: within the tolerance of it, or past it (a path point projected
+            // onto the equations alone may overshoot the limit by up to a box width).
+            if (phi <= m.limits[q].lo() + limit_tolerance)
+              at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", "lower"}});
+            else if (phi >= m.limits[q].hi() - limit_tolerance)
+              at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", "upper"}});
           }
           joints[m.name] = angles;
         }

@@ -337,6 +337,15 @@ constexpr const char* kPageScript = R"page((function () {
         return (a * angleUnit * 180 / Math.PI).toFixed(1);
       }).join(', ') + ' deg';
     });
+    // How far each fingertip is from its contact: zero on a solution, whatever the units.
+    const M = poseMatrix(frame.object_pose);
+    let gap = 0;
+    R.contacts.forEach(function (c) {
+      const tip = fingerPoints(fingers[c.finger], frame.joints[c.finger])[3];
+      gap = Math.max(gap, tip.distanceTo(v3(c.point).applyMatrix4(M)));
+    });
+    text += '\nlargest fingertip-contact gap: ' + gap.toPrecision(6) +
+            (R.units && R.units.length ? ' ' + R.units.length : '');
     if (frame.at_limit && frame.at_limit.length)
       text += '\nat a limit: ' + frame.at_limit.map(function (l) {
         return l.finger + ' phi' + l.joint + ' ' + l.side;

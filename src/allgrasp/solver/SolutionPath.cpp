@@ -25,17 +25,45 @@ double EquationProjector::residual(const std::vector<double>& point) const {
   return r;
 }
 
-EquationProjector::Result EquationProjector::project(std::vector<double> x, int most_steps) const {
+EquationProjector::Result EquationProjector::project(std::vector<double> start,
+                                                     int most_steps) const {
+  return newton(std::move(start), nullptr, most_steps);
+}
+
+EquationProjector::Result EquationProjector::project_across(std::vector<double> start,
+                                                            const std::vector<double>& direction,
+                                                            int most_steps) const {
+  return newton(std::move(start), &direction, most_steps);
+}
+
+EquationProjector::Result EquationProjector::newton(std::vector<double> x,
+                                                    const std::vector<double>* direction,
+                                                    int most_steps) const {
   const long m = static_cast<long>(equations_.size()), n = static_cast<long>(variables_);
   x.resize(variables_, 0.0);
+  const std::vector<double> start = x;
+  // The hyperplane's row, scaled like the equations' gradients.
+  Eigen::VectorXd across = Eigen::VectorXd::Zero(n);
+  if (direction)
+    for (long j = 0; j < n && j < static_cast<long>(direction->size()); ++j)
+      across[j] = (*direction)[j];
+  const bool plane = direction && across.norm() > 0;
+  if (plane) across.normalize();
+  const long rows = m + (plane ? 1 : 0);
   Result result;
   double r = residual(x);
   for (int step = 0; step < most_steps && r > 1e-14 && m > 0; ++step) {
-    Eigen::VectorXd f(m);
-    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, n);
+    Eigen::VectorXd f(rows);
+    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, n);
     for (long i = 0; i < m; ++i) {
       f[i] = equations_[i].evaluate(x).mid();
       for (const auto& [j, d] : derivatives_[i]) jacobian(i, j) = d.evaluate(x).mid();
+    }
+    if (plane) {
+      double offset = 0;
+      for (long j = 0; j < n; ++j) offset += across[j] * (x[j] - start[j]);
+      f[m] = offset;
+      jacobian.row(m) = across.transpose();
     }
     // The least-squares step of least norm: moves the point as little as possible.
     const Eigen::VectorXd dx = jacobian.completeOrthogonalDecomposition().solve(f);
@@ -270,9 +298,15 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
       const auto& b = nodes[(k + 1) % nodes.size()];
       const double span = at[k + 1] - at[k];
       const double t = span > 0 ? std::clamp((s - at[k]) / span, 0.0, 1.0) : 0.0;
-      std::vector<double> p(n);
-      for (std::size_t i = 0; i < n; ++i) p[i] = a[i] + t * (b[i] - a[i]);
-      path.points.push_back(projector.project(std::move(p)).point);
+      std::vector<double> p(n), along(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        p[i] = a[i] + t * (b[i] - a[i]);
+        along[i] = b[i] - a[i];
+      }
+      // Across the path, so that the samples keep their arc-length spacing.
+      EquationProjector::Result across = projector.project_across(p, along);
+      path.points.push_back(across.converged ? std::move(across.point)
+                                             : projector.project(std::move(p)).point);
     }
     for (int section : order.branch_sections) {
       const long j = std::lround(at[section] / step);

@@ -26,11 +26,18 @@ class EquationProjector {
     bool converged = false;
   };
   Result project(std::vector<double> start, int most_steps = 30) const;
+  // The same within the hyperplane through `start` orthogonal to `direction` (pseudo-arc-length
+  // correction): on a curve, the point across from the start, not one slid along the curve;
+  // robust where the Jacobian is nearly rank-deficient in a second direction.
+  Result project_across(std::vector<double> start, const std::vector<double>& direction,
+                        int most_steps = 30) const;
   // Largest |equation| at the point (midpoints of the interval coefficients).
   double residual(const std::vector<double>& point) const;
   std::size_t variables() const { return variables_; }
 
  private:
+  Result newton(std::vector<double> x, const std::vector<double>* direction, int most_steps) const;
+
   std::vector<Polynomial> equations_;
   std::vector<std::vector<std::pair<int, Polynomial>>> derivatives_;  // per equation
   std::size_t variables_ = 0;

@@ -1,0 +1,163 @@
+// A curve of grasp configurations through the MA-I "curve" grasp (one coupling: dimension 1):
+// traced from its planted configuration by predictor-corrector steps, covered by sigma-grid
+// boxes as the solver would leave it, then found again as one curve component whose path
+// points are real grasps (fingertips on the contacts, normals opposed) and written to JSON.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <set>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/HandYaml.hpp"
+#include "allgrasp/solver/SolutionPath.hpp"
+
+namespace allgrasp {
+namespace {
+
+const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
+
+HandConfiguration read_plant(const std::string& path, const Grasp& grasp) {
+  const auto j = nlohmann::json::parse(std::ifstream(path));
+  HandConfiguration c;
+  for (const auto& contact : grasp.contacts) {
+    std::array<double, 4> phi{};
+    for (int i = 0; i < 4; ++i)
+      phi[i] = j["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
+    c.joints.push_back(phi);
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k)
+      c.object_pose(r, k) = j["object_pose"][r][k].get<double>() * (k == 3 && r < 3 ? 1e-3 : 1.0);
+  return c;
+}
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+// Points along the solution curve through x0, `step` apart, in both directions, while they
+// stay in the domain and satisfy the inequalities (joint limits).
+std::vector<std::vector<double>> continuation(const PolynomialSystem& system,
+                                              const std::vector<double>& x0, double step,
+                                              int most_points) {
+  const EquationProjector projector(system);
+  const Box domain = system.domain();
+  auto admissible = [&](const EquationProjector::Result& r) {
+    if (!r.converged || !domain.contains(r.point)) return false;
+    for (const auto& c : system.constraints())
+      if (!c.may_hold(c.polynomial.evaluate(r.point) + Interval(-1e-9, 1e-9))) return false;
+    return true;
+  };
+  // A first tangent: a tiny move, projected back (the normal part is undone; tiny, so that
+  // the curvature does not swamp the tangent part).
+  std::vector<double> nudged = x0;
+  for (std::size_t i = 0; i < nudged.size(); ++i) nudged[i] += 1e-6 * std::sin(1.7 * i + 0.3);
+  const auto first = projector.project(nudged);
+  std::vector<std::vector<double>> forward{x0}, backward;
+  for (int direction : {1, -1}) {
+    auto& out = direction > 0 ? forward : backward;
+    std::vector<double> previous = x0;
+    std::vector<double> tangent(x0.size());
+    for (std::size_t i = 0; i < x0.size(); ++i) tangent[i] = direction * (first.point[i] - x0[i]);
+    for (int k = 0; k < most_points; ++k) {
+      const double norm =
+          std::sqrt(std::inner_product(tangent.begin(), tangent.end(), tangent.begin(), 0.0));
+      std::vector<double> guess = previous;
+      for (std::size_t i = 0; i < guess.size(); ++i) guess[i] += step * tangent[i] / norm;
+      const auto r = projector.project_across(guess, tangent);
+      if (!admissible(r) || distance(r.point, previous) < 0.3 * step) break;
+      for (std::size_t i = 0; i < tangent.size(); ++i) tangent[i] = r.point[i] - previous[i];
+      previous = r.point;
+      out.push_back(r.point);
+    }
+  }
+  std::vector<std::vector<double>> curve(backward.rbegin(), backward.rend());
+  curve.insert(curve.end(), forward.begin(), forward.end());
+  return curve;
+}
+
+TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
+  const Grasp grasp = read_grasp_yaml(kData + "/grasp-curve.yaml");
+  const HandModel hand = read_hand_yaml(grasp.hand);
+  check_grasp_against_hand(grasp, hand);
+  const GraspFormulation f = formulate_grasp(hand, grasp);
+  ASSERT_EQ(f.expected_dimension, 1);
+  const HandConfiguration plant = read_plant(kData + "/grasp-curve.plant.json", grasp);
+  const std::vector<double> x0 = configuration_point(f, hand, plant);
+
+  const double sigma = 0.02;
+  const auto curve = continuation(f.system, x0, sigma / 5, 400);
+  ASSERT_GT(curve.size(), 40u) << "the continuation stalled";
+  // The sigma-grid cells the curve passes through (consecutive points are closer than sigma,
+  // so consecutive cells touch).
+  std::set<std::vector<long>> cells;
+  for (const auto& p : curve) {
+    std::vector<long> k;
+    for (double v : p) k.push_back(static_cast<long>(std::floor(v / sigma)));
+    cells.insert(k);
+  }
+  SolveResult result;
+  std::vector<Box> boxes;
+  for (const auto& k : cells) {
+    std::vector<Interval> v;
+    for (long i : k) v.emplace_back(i * sigma, (i + 1) * sigma);
+    boxes.emplace_back(v);
+    result.solutions.push_back({Box(v), false});
+  }
+  const SolutionAnalysis analysis =
+      analyse_solutions(f.system, boxes, f.system.size(), true, sigma);
+  ASSERT_EQ(analysis.components.size(), 1u);
+  EXPECT_EQ(analysis.components[0].kind, ComponentKind::kCurve);
+  const SolutionPath& path = analysis.paths[0];
+  EXPECT_FALSE(path.closed);
+  EXPECT_LT(path.largest_residual, 1e-9);
+  double traced = 0;
+  for (std::size_t k = 1; k < curve.size(); ++k) traced += distance(curve[k - 1], curve[k]);
+  EXPECT_NEAR(path.length, traced, 0.15 * traced);
+  ASSERT_GT(path.points.size(), 5u);
+  for (const auto& p : path.points) {
+    std::vector<Interval> v;
+    for (double x : p) v.emplace_back(x);
+    const GraspResidual r = grasp_residual(hand, grasp, decode_configuration(f, Box(v)));
+    EXPECT_LT(r.distance, 1e-7) << "metres";
+    EXPECT_LT(r.normal_angle, 1e-6) << "radians";
+  }
+
+  // The JSON: the component with its path, each point with every finger's joints.
+  nlohmann::json solve_json = {{"status", "complete"}, {"stats", nlohmann::json::object()}};
+  solve_json["solutions"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+    solve_json["solutions"].push_back({{"box", nlohmann::json::object()}});
+  const auto j = grasp_json(hand, grasp, f, result, solve_json, analysis, 2 * sigma);
+  ASSERT_EQ(j.at("components").size(), 1u);
+  const auto& component = j["components"][0];
+  EXPECT_EQ(component.at("kind"), "curve");
+  EXPECT_TRUE(component.at("matches_dimension").get<bool>());
+  ASSERT_EQ(component.at("path").size(), path.points.size());
+  for (const auto& c : grasp.contacts)
+    EXPECT_EQ(component["path"][0].at("joints").at(c.finger).size(), 4u);
+  // The continuation stopped where the curve leaves the joint limits: an end is at a limit.
+  const auto& points = component["path"];
+  EXPECT_TRUE(!points.front().at("at_limit").empty() || !points.back().at("at_limit").empty());
+  EXPECT_EQ(j.at("hand").at("fingers").size(), hand.fingers.size());
+  EXPECT_EQ(j.at("contacts").size(), grasp.contacts.size());
+  for (const auto& s : j["solutions"]) EXPECT_EQ(s.at("component"), 0);
+  const std::string csv = path_csv(j);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')),
+            path.points.size() + 1);
+  if (const char* out = std::getenv("ALLGRASP_WRITE_CURVE_RESULT"))
+    std::ofstream(out) << j.dump(1) << "\n";  // a real curve result, e.g. for `allgrasp view`
+}
+
+}  // namespace
+}  // namespace allgrasp
