@@ -59,6 +59,7 @@ std::vector<std::vector<double>> sample(const std::function<std::vector<double>(
 
 TEST(TouchingPairs, AgreeWithAllPairsOnRandomSets) {
   Rng rng(7);
+  std::size_t total = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const int dimension = uniform_int(rng, 1, 5);
     const int size = uniform_int(rng, 0, 150);
@@ -85,9 +86,12 @@ TEST(TouchingPairs, AgreeWithAllPairsOnRandomSets) {
       boxes.emplace_back(std::move(v));
     }
     const std::size_t count = dimension > 1 && trial % 2 ? dimension - 1 : dimension;
-    EXPECT_EQ(touching_pairs(boxes, count), brute_force_pairs(boxes, count))
+    const auto expected = brute_force_pairs(boxes, count);
+    total += expected.size();
+    EXPECT_EQ(touching_pairs(boxes, count), expected)
         << "trial " << trial << ", " << size << " boxes in dimension " << dimension;
   }
+  EXPECT_GT(total, 2000u);  // the sets are dense enough to test something
 }
 
 TEST(TouchingPairs, FacesAndCornersTouchGapsDoNot) {

@@ -264,14 +264,26 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
   const std::size_t n = projector.variables();
   const CurveOrder order = order_curve(boxes, graph, component.boxes, n);
   path.closed = order.closed;
-  // One point per section: its centre, projected onto the curve.
-  std::vector<std::vector<double>> nodes;
+  // Section centres; a dense cover has many sections per spacing, so only centres at least
+  // half a spacing apart (the ends always) are projected onto the curve: the cost of a path
+  // follows its length over the spacing, not the number of boxes.
+  std::vector<std::vector<double>> centres;
   for (const auto& section : order.sections) {
     std::vector<double> c(n, 0.0);
     for (int b : section)
       for (std::size_t i = 0; i < n; ++i) c[i] += boxes[b][i].mid();
     for (double& v : c) v /= static_cast<double>(section.size());
-    nodes.push_back(projector.project(std::move(c)).point);
+    centres.push_back(std::move(c));
+  }
+  std::vector<int> kept_section;  // index in order.sections of each node
+  std::vector<std::vector<double>> nodes;
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    const bool last = k + 1 == centres.size();
+    if (!nodes.empty() && !last && spacing > 0 &&
+        distance(centres[k], centres[kept_section.back()]) < 0.5 * spacing)
+      continue;
+    kept_section.push_back(static_cast<int>(k));
+    nodes.push_back(projector.project(centres[k]).point);
   }
   // Arc length along the projected nodes.
   std::vector<double> at(nodes.size() + 1, 0.0);
@@ -309,12 +321,19 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
                                              : projector.project(std::move(p)).point);
     }
     for (int section : order.branch_sections) {
-      const long j = std::lround(at[section] / step);
+      // The node nearest the branch section (at or before it).
+      std::size_t node = 0;
+      while (node + 1 < kept_section.size() && kept_section[node + 1] <= section) ++node;
+      const long j = std::lround(at[node] / step);
       path.branch_points.push_back(static_cast<int>(std::clamp<long>(j, 0, samples - 1)));
     }
   }
-  if (path.branch_points.empty() && path.points.size() == nodes.size())
-    path.branch_points = order.branch_sections;
+  if (path.points.size() == nodes.size() && !(spacing > 0 && total > 0 && nodes.size() >= 2))
+    for (int section : order.branch_sections) {
+      std::size_t node = 0;
+      while (node + 1 < kept_section.size() && kept_section[node + 1] <= section) ++node;
+      path.branch_points.push_back(static_cast<int>(node));
+    }
   for (const auto& p : path.points)
     path.largest_residual = std::max(path.largest_residual, projector.residual(p));
   path.length = polyline_length(path.points, path.closed);
