@@ -125,6 +125,12 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
   for (std::size_t k = 1; k < curve.size(); ++k) traced += distance(curve[k - 1], curve[k]);
   EXPECT_NEAR(path.length, traced, 0.15 * traced);
   ASSERT_GT(path.points.size(), 5u);
+  // In order along the curve, about one spacing apart (no back-and-forth).
+  for (std::size_t k = 1; k < path.points.size(); ++k) {
+    const double gap = distance(path.points[k - 1], path.points[k]);
+    EXPECT_LT(gap, 2 * sigma) << "points " << k - 1 << " and " << k;
+    EXPECT_GT(gap, 0.3 * sigma) << "points " << k - 1 << " and " << k;
+  }
   for (const auto& p : path.points) {
     std::vector<Interval> v;
     for (double x : p) v.emplace_back(x);
@@ -144,6 +150,15 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
   EXPECT_EQ(component.at("kind"), "curve");
   EXPECT_TRUE(component.at("matches_dimension").get<bool>());
   ASSERT_EQ(component.at("path").size(), path.points.size());
+  // The sections walk the boxes in path order: each touches the next.
+  const auto& sections = component.at("sections");
+  ASSERT_GT(sections.size(), 3u);
+  for (std::size_t k = 1; k < sections.size(); ++k) {
+    bool touch = false;
+    for (int a : sections[k - 1])
+      for (int b : sections[k]) touch = touch || boxes_touch(boxes[a], boxes[b]);
+    EXPECT_TRUE(touch) << "sections " << k - 1 << " and " << k;
+  }
   for (const auto& c : grasp.contacts)
     EXPECT_EQ(component["path"][0].at("joints").at(c.finger).size(), 4u);
   // The continuation stopped where the curve leaves the joint limits: an end is at a limit.

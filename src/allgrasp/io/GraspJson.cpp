@@ -135,6 +135,7 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
       j["path"] = points;
       j["closed"] = path.closed;
       j["branch_points"] = path.branch_points;
+      j["sections"] = path.sections;
       j["length"] = path.length;
       j["largest_residual"] = path.largest_residual;
     }

@@ -19,7 +19,8 @@ namespace allgrasp {
 // With an analysis, "components" lists each component's "kind", "boxes", "local_dimension" and
 // "matches_dimension" (local dimension = expected); a traced curve adds "path": [{"joints",
 // "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}]}],
-// "closed", "branch_points" (indices into the path), "length" and "largest_residual". A joint
+// "closed", "branch_points" (indices into the path), "sections" (the solution boxes in path
+// order, one list per cross-section of the cover), "length" and "largest_residual". A joint
 // is at a limit when within `limit_tolerance` radians of it.
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const GraspFormulation& formulation, const SolveResult& result,

@@ -264,6 +264,7 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
   const std::size_t n = projector.variables();
   const CurveOrder order = order_curve(boxes, graph, component.boxes, n);
   path.closed = order.closed;
+  path.sections = order.sections;
   // Section centres; a dense cover has many sections per spacing, so only centres at least
   // half a spacing apart (the ends always) are projected onto the curve: the cost of a path
   // follows its length over the spacing, not the number of boxes.
@@ -283,7 +284,17 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
         distance(centres[k], centres[kept_section.back()]) < 0.5 * spacing)
       continue;
     kept_section.push_back(static_cast<int>(k));
-    nodes.push_back(projector.project(centres[k]).point);
+  }
+  // Each kept centre projected across the path's local direction (so that it does not slide
+  // along the curve), by plain projection where that fails.
+  for (std::size_t k = 0; k < kept_section.size(); ++k) {
+    const auto& before = centres[kept_section[k > 0 ? k - 1 : k]];
+    const auto& after = centres[kept_section[k + 1 < kept_section.size() ? k + 1 : k]];
+    std::vector<double> along(n);
+    for (std::size_t i = 0; i < n; ++i) along[i] = after[i] - before[i];
+    EquationProjector::Result r = projector.project_across(centres[kept_section[k]], along);
+    nodes.push_back(r.converged ? std::move(r.point)
+                                : projector.project(centres[kept_section[k]]).point);
   }
   // Arc length along the projected nodes.
   std::vector<double> at(nodes.size() + 1, 0.0);

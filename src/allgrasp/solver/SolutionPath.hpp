@@ -61,9 +61,10 @@ CurveOrder order_curve(const std::vector<Box>& boxes, const TouchGraph& graph,
 struct SolutionPath {
   std::vector<std::vector<double>> points;  // on the curve (system variables), in order
   bool closed = false;
-  std::vector<int> branch_points;  // indices into points
-  double length = 0;               // arc length in the system's variables
-  double largest_residual = 0;     // over the points, after projection
+  std::vector<int> branch_points;          // indices into points
+  std::vector<std::vector<int>> sections;  // the boxes walked, cross-section by cross-section
+  double length = 0;                       // arc length in the system's variables
+  double largest_residual = 0;             // over the points, after projection
 };
 
 // The curve through a component, projected onto `system`'s equations (whose variables are the
