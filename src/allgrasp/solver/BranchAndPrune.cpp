@@ -9,6 +9,8 @@
 #include <numeric>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "allgrasp/solver/BoxQueue.hpp"
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LinearRelaxation.hpp"
@@ -66,36 +68,71 @@ std::vector<Box> merge_touching(std::vector<Box> boxes) {
   return merged;
 }
 
+}  // namespace
+
+class SearchWorker;
+
 // What the workers share: the open boxes and the solutions, under one lock. Workers hold it
-// only to take or give boxes and to read or record solutions, never while contracting.
+// only to take or give boxes and to read or record solutions, never while contracting. A box
+// a worker took stays in the shared state (in_flight_) until its outcome is recorded, so a
+// snapshot taken at any moment holds every part of the search not yet done.
 class SharedSearch {
  public:
-  SharedSearch(const LiftedSystem& system, const SolverOptions& options)
-      : system_(system), options_(options), start_(std::chrono::steady_clock::now()) {}
+  SharedSearch(const LiftedSystem& system, const SolverOptions& options, bool wait_for_work);
+  ~SharedSearch();
 
   double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return base_seconds_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  const KrawczykOperator& krawczyk() const { return krawczyk_; }
+  // Workers give up their current box as soon as possible (stop() or the stop request).
+  bool abandoning() const {
+    return abandon_.load(std::memory_order_relaxed) ||
+           (options_.stop_request && options_.stop_request->load(std::memory_order_relaxed));
   }
 
-  void push(Box box) {
+  void add_open(std::vector<Box> boxes) {
     std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push(std::move(box));
-    wake_.notify_one();
+    for (auto& b : boxes) queue_.push(std::move(b));
+    note_peak();
+    wake_.notify_all();
   }
-  void push_halves(Box first, Box second) {
+
+  void add_state(const SearchState& state, bool resumed) {
     std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push(std::move(second));
-    queue_.push(std::move(first));
-    ++split_;
+    for (const auto& b : state.open_boxes) queue_.push(b);
+    regions_.insert(regions_.end(), state.certified_regions.begin(), state.certified_regions.end());
+    for (const auto& c : state.certificates) add_certificate(c);
+    uncertified_.insert(uncertified_.end(), state.uncertified.begin(), state.uncertified.end());
+    const auto& s = state.statistics;
+    processed_ += s.boxes_processed;
+    split_ += s.boxes_split;
+    statistics_.lp_solved += s.lp_solved;
+    statistics_.infeasible_uncertified += s.infeasible_uncertified;
+    statistics_.bounds_dropped += s.bounds_dropped;
+    statistics_.peak_memory_mb = std::max(statistics_.peak_memory_mb, s.peak_memory_mb);
+    if (resumed) {
+      // The same search continued: its time and its peak go on.
+      base_seconds_ += s.seconds;
+      peak_ = std::max(peak_, s.peak_open_boxes);
+    } else {
+      peak_ += s.peak_open_boxes;  // another rank's queue, at the same time as this one
+    }
+    note_peak();
     wake_.notify_all();
   }
 
   // The next box, or nothing when the search is over (no box left and no worker busy that
-  // could add one, or a limit reached). A worker that gets a box is busy until done().
-  std::optional<Box> take() {
+  // could add one, or a limit reached). A worker that gets a box is busy until finish().
+  std::optional<Box> take(std::size_t worker) {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      if (stopped_) return std::nullopt;
+      if (!stopped_ && abandoning()) stopped_ = true;
+      if (stopped_) {
+        wake_.notify_all();
+        return std::nullopt;
+      }
       if (!queue_.empty()) {
         if ((options_.max_boxes > 0 && processed_ >= options_.max_boxes) ||
             (options_.time_limit > 0 && elapsed() > options_.time_limit)) {
@@ -105,19 +142,51 @@ class SharedSearch {
         }
         ++busy_;
         ++processed_;
-        return queue_.pop();
+        const bool deep = static_cast<long>(queue_.size()) > options_.max_open_boxes;
+        Box box = *(deep ? queue_.pop_newest() : queue_.pop_oldest());
+        in_flight_[worker] = box;
+        return box;
       }
-      if (busy_ == 0) {
+      if (busy_ == 0 && (!wait_for_work_ || closed_)) {
         wake_.notify_all();
         return std::nullopt;
       }
-      wake_.wait(lock);
+      // Bounded wait: a stop request (signal) sets a flag without notifying.
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
     }
   }
-  void done() {
+
+  // What became of a box: proven empty or inside a certified region, split, a solution box,
+  // or abandoned (given back whole).
+  struct Outcome {
+    enum Kind { kDiscarded, kSplit, kSolution, kAbandoned } kind = kDiscarded;
+    Box first, second;
+  };
+  void finish(std::size_t worker, Outcome outcome, const LinearRelaxationStatistics& lp_delta) {
     std::lock_guard<std::mutex> lock(mutex_);
+    switch (outcome.kind) {
+      case Outcome::kSplit:
+        queue_.push(std::move(outcome.second));
+        queue_.push(std::move(outcome.first));
+        ++split_;
+        break;
+      case Outcome::kSolution:
+        uncertified_.push_back(std::move(outcome.first));
+        break;
+      case Outcome::kAbandoned:
+        queue_.push(std::move(*in_flight_[worker]));
+        --processed_;  // not processed after all
+        break;
+      case Outcome::kDiscarded:
+        break;
+    }
+    in_flight_[worker].reset();
     --busy_;
-    if (busy_ == 0 && queue_.empty()) wake_.notify_all();
+    statistics_.lp_solved += lp_delta.lp_solved;
+    statistics_.infeasible_uncertified += lp_delta.infeasible_uncertified;
+    statistics_.bounds_dropped += lp_delta.bounds_dropped;
+    note_peak();
+    wake_.notify_all();
   }
 
   bool inside_certified(const Box& form) const {
@@ -127,11 +196,126 @@ class SharedSearch {
   }
 
   // Records a certificate whose enclosure lies in the domain and satisfies the inequalities.
-  void record(const KrawczykOperator::Certificate& certificate, const KrawczykOperator& krawczyk) {
+  void record(const KrawczykOperator::Certificate& certificate) {
     std::lock_guard<std::mutex> lock(mutex_);
     // Every region proven to hold one solution lets boxes inside it go, also when the
     // solution was known from another region.
     regions_.push_back(certificate.region);
+    add_certificate(certificate);
+  }
+
+  // Progress for a display, at most four times a second (any worker may call it).
+  void report_progress() {
+    if (!options_.progress) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = elapsed();
+    if (now - last_report_ < 0.25) return;
+    last_report_ = now;
+    options_.progress(statistics_locked());
+  }
+
+  void start();
+  void worker_ended() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    --running_;
+    ended_.notify_all();
+  }
+  // Waits until every worker has ended or `seconds` have passed; true when they have ended.
+  bool wait_for_end(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return ended_.wait_for(lock, std::chrono::duration<double>(seconds),
+                           [&] { return running_ == 0; });
+  }
+  void join() {
+    for (auto& t : threads_) t.join();
+    threads_.clear();
+  }
+  bool finished() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return running_ == 0;
+  }
+  void stop() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    abandon_ = true;
+    stopped_ = true;
+    wake_.notify_all();
+  }
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    wake_.notify_all();
+  }
+  bool idle() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return queue_.empty() && busy_ == 0;
+  }
+  long queued() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return static_cast<long>(queue_.size());
+  }
+  long processed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return processed_;
+  }
+  bool stopped() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stopped_;
+  }
+  std::vector<Box> donate(std::size_t max_count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<Box> out;
+    while (out.size() < max_count && !queue_.empty()) out.push_back(*queue_.pop_oldest());
+    return out;
+  }
+
+  SearchState snapshot() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    SearchState state;
+    state.open_boxes.assign(queue_.contents().begin(), queue_.contents().end());
+    for (const auto& b : in_flight_)
+      if (b) state.open_boxes.push_back(*b);
+    state.certificates = certificates_;
+    state.certified_regions = regions_;
+    state.uncertified = uncertified_;
+    state.statistics = statistics_locked();
+    return state;
+  }
+
+  SolveResult result() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool square = krawczyk_.applies();
+    SolveResult r;
+    r.square = square;
+    r.status = stopped_ ? SolveStatus::kStopped : SolveStatus::kComplete;
+    for (const auto& b : queue_.contents()) r.open_boxes.push_back(head(b, system_.form_count));
+    for (const auto& b : in_flight_)
+      if (b) r.open_boxes.push_back(head(*b, system_.form_count));
+    for (const auto& c : certificates_) r.solutions.push_back({c.enclosure, true});
+    std::vector<Box> loose = uncertified_;
+    if (options_.merge_uncertified && square) loose = merge_touching(std::move(loose));
+    for (auto& b : loose) r.solutions.push_back({std::move(b), false});
+    r.statistics = statistics_locked();
+    r.statistics.solutions = static_cast<long>(r.solutions.size());
+    return r;
+  }
+
+ private:
+  void note_peak() { peak_ = std::max(peak_, static_cast<long>(queue_.size()) + busy_); }
+
+  SolverStatistics statistics_locked() const {
+    SolverStatistics s = statistics_;
+    s.boxes_processed = processed_;
+    s.boxes_split = split_;
+    s.open_boxes = static_cast<long>(queue_.size()) + busy_;
+    s.solutions = static_cast<long>(certificates_.size() + uncertified_.size());
+    s.peak_open_boxes = peak_;
+    s.peak_memory_mb = std::max(s.peak_memory_mb, peak_memory_mb());
+    s.seconds = elapsed();
+    return s;
+  }
+
+  // Keeps the certificate unless its solution is known already (caller holds the lock).
+  void add_certificate(const KrawczykOperator::Certificate& certificate) {
     const Box& e = certificate.enclosure;
     for (const auto& other : certificates_) {
       if (other.region.contains(e) || certificate.region.contains(other.enclosure))
@@ -139,126 +323,100 @@ class SharedSearch {
       // Two tight enclosures of one root can each stick out of the other's region: a
       // region around both, proven to hold one solution, shows they are the same.
       if (e.intersects(other.enclosure) &&
-          krawczyk.apply(inflated(hull(e, other.enclosure))).unique)
+          krawczyk_.apply(inflated(hull(e, other.enclosure))).unique)
         return;
     }
     certificates_.push_back(certificate);
   }
-  void record_uncertified(Box box) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    uncertified_.push_back(std::move(box));
-  }
 
-  void add_statistics(const LinearRelaxationStatistics& lp) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    statistics_.lp_solved += lp.lp_solved;
-    statistics_.infeasible_uncertified += lp.infeasible_uncertified;
-    statistics_.bounds_dropped += lp.bounds_dropped;
-  }
-
-  // Progress for a display, at most four times a second (any worker may call it).
-  void report_progress(const LinearRelaxationStatistics& own_lp) {
-    if (!options_.progress) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double now = elapsed();
-    if (now - last_report_ < 0.25) return;
-    last_report_ = now;
-    SolverStatistics s = statistics_;
-    s.boxes_processed = processed_;
-    s.boxes_split = split_;
-    s.open_boxes = static_cast<long>(queue_.size());
-    s.solutions = static_cast<long>(certificates_.size() + uncertified_.size());
-    s.lp_solved += own_lp.lp_solved;
-    s.seconds = now;
-    options_.progress(s);
-  }
-
-  SolveResult result(bool square) {
-    SolveResult r;
-    r.square = square;
-    r.status = stopped_ ? SolveStatus::kStopped : SolveStatus::kComplete;
-    for (const auto& b : queue_.contents()) r.open_boxes.push_back(head(b, system_.form_count));
-    for (const auto& c : certificates_) r.solutions.push_back({c.enclosure, true});
-    std::vector<Box> loose = uncertified_;
-    if (options_.merge_uncertified && square) loose = merge_touching(std::move(loose));
-    for (auto& b : loose) r.solutions.push_back({std::move(b), false});
-    r.statistics = statistics_;
-    r.statistics.boxes_processed = processed_;
-    r.statistics.boxes_split = split_;
-    r.statistics.open_boxes = static_cast<long>(queue_.size());
-    r.statistics.solutions = static_cast<long>(r.solutions.size());
-    r.statistics.seconds = elapsed();
-    return r;
-  }
-
- private:
   const LiftedSystem& system_;
   const SolverOptions& options_;
+  const KrawczykOperator krawczyk_;  // read-only: shared by the workers
+  const bool wait_for_work_;
   const std::chrono::steady_clock::time_point start_;
+  double base_seconds_ = 0;
   mutable std::mutex mutex_;
-  std::condition_variable wake_;
+  std::condition_variable wake_, ended_;
   BoxQueue queue_;
-  long busy_ = 0, processed_ = 0, split_ = 0;
-  bool stopped_ = false;
+  std::vector<std::optional<Box>> in_flight_;  // per worker: the box it works on
+  long busy_ = 0, processed_ = 0, split_ = 0, peak_ = 0;
+  bool stopped_ = false, closed_ = false;
+  std::atomic<bool> abandon_ = false;
   double last_report_ = 0;
   std::vector<KrawczykOperator::Certificate> certificates_;  // one per solution
   std::vector<Box> regions_;  // each holds exactly one solution, a recorded one
   std::vector<Box> uncertified_;
   SolverStatistics statistics_;
+  std::vector<std::unique_ptr<SearchWorker>> workers_;
+  std::vector<std::thread> threads_;
+  int running_ = 0;
 };
 
 // One worker: its own contractors (and so its own LP), over the shared search.
-class Worker {
+class SearchWorker {
  public:
-  Worker(const LiftedSystem& system, const SolverOptions& options, const KrawczykOperator& krawczyk,
-         SharedSearch& shared)
+  SearchWorker(const LiftedSystem& system, const SolverOptions& options, SharedSearch& shared,
+               std::size_t index)
       : system_(system),
         options_(options),
         propagation_(system),
         relaxation_(system, {options.rigorous_bounds}),
-        krawczyk_(krawczyk),
+        krawczyk_(shared.krawczyk()),
         domain_(system.form.system.domain()),
-        shared_(shared) {}
+        shared_(shared),
+        index_(index) {}
 
   void run() {
-    while (auto box = shared_.take()) {
-      process(*box);
-      shared_.done();
-      shared_.report_progress(relaxation_.statistics());
+    while (auto box = shared_.take(index_)) {
+      auto outcome = process(*box);
+      // LP counts since the last box, so that a snapshot's statistics are current.
+      const LinearRelaxationStatistics now = relaxation_.statistics();
+      LinearRelaxationStatistics delta = now;
+      delta.lp_solved -= reported_.lp_solved;
+      delta.infeasible_uncertified -= reported_.infeasible_uncertified;
+      delta.bounds_dropped -= reported_.bounds_dropped;
+      reported_ = now;
+      shared_.finish(index_, std::move(outcome), delta);
+      shared_.report_progress();
     }
-    shared_.add_statistics(relaxation_.statistics());
   }
 
  private:
+  using Outcome = SharedSearch::Outcome;
+
   bool inside_certified(const Box& box) const {
     return shared_.inside_certified(head(box, system_.form_count));
   }
 
-  void shrink(Box& box) {
+  // False when the search is stopping and the box was given up half-way.
+  bool shrink(Box& box) {
     for (int pass = 0; pass < 50 && !box.is_empty(); ++pass) {
+      if (shared_.abandoning()) return false;
       const Box before = box;
       propagation_.contract(box);
-      if (box.is_empty()) return;
+      if (box.is_empty()) return true;
       if (options_.use_linear_relaxation) {
         relaxation_.contract(box);
-        if (box.is_empty()) return;
+        if (box.is_empty()) return true;
       }
       if (krawczyk_small_enough(box)) {
         const auto k = krawczyk_.apply(head(box, system_.form_count));
         if (k.image.is_empty()) {
           box.set_empty();
-          return;
+          return true;
         }
         for (std::size_t i = 0; i < system_.form_count; ++i) box[i] = k.image[i];
         system_.complete(box);
-        if (box.is_empty()) return;
+        if (box.is_empty()) return true;
       }
       if (certifiable(box)) {
         try_certify(box);
-        if (inside_certified(box)) return;
+        if (inside_certified(box)) return true;
       }
-      if (relative_reduction(before, box, system_.original_count) < options_.min_reduction) return;
+      if (relative_reduction(before, box, system_.original_count) < options_.min_reduction)
+        return true;
     }
+    return true;
   }
 
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
@@ -279,26 +437,24 @@ class Worker {
     for (const auto& c : system_.form.system.constraints())
       if (c.relation != Relation::kEqual && !c.allowed_values().contains(c.polynomial.evaluate(e)))
         return;
-    shared_.record(*certificate, krawczyk_);
+    shared_.record(*certificate);
   }
 
-  void process(Box& box) {
-    if (inside_certified(box)) return;
+  Outcome process(Box& box) {
+    if (inside_certified(box)) return {};
     // A small box may be certifiable as it is, which saves its LPs.
     if (certifiable(box)) {
       try_certify(box);
-      if (inside_certified(box)) return;
+      if (inside_certified(box)) return {};
     }
-    shrink(box);
-    if (box.is_empty() || inside_certified(box)) return;
-    if (box.max_width(system_.original_count) < options_.sigma) {
-      shared_.record_uncertified(head(box, system_.form_count));
-      return;
-    }
+    if (!shrink(box)) return {Outcome::kAbandoned, {}, {}};
+    if (box.is_empty() || inside_certified(box)) return {};
+    if (box.max_width(system_.original_count) < options_.sigma)
+      return {Outcome::kSolution, head(box, system_.form_count), {}};
     auto [left, right] = box.bisect(box.widest(system_.original_count));
     system_.complete(left);
     system_.complete(right);
-    shared_.push_halves(std::move(left), std::move(right));
+    return {Outcome::kSplit, std::move(left), std::move(right)};
   }
 
   // Relative width below which Krawczyk contraction, Newton and certification are tried.
@@ -311,11 +467,45 @@ class Worker {
   const KrawczykOperator& krawczyk_;
   Box domain_;
   SharedSearch& shared_;
+  const std::size_t index_;
+  LinearRelaxationStatistics reported_;
 };
 
-}  // namespace
+SharedSearch::SharedSearch(const LiftedSystem& system, const SolverOptions& options,
+                           bool wait_for_work)
+    : system_(system),
+      options_(options),
+      krawczyk_(system.form.system),
+      wait_for_work_(wait_for_work),
+      start_(std::chrono::steady_clock::now()) {
+  const int threads = std::max(1, options.threads);
+  in_flight_.resize(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t)
+    workers_.push_back(
+        std::make_unique<SearchWorker>(system, options, *this, static_cast<std::size_t>(t)));
+}
 
-SolveResult solve(const LiftedSystem& system, const SolverOptions& options) {
+SharedSearch::~SharedSearch() {
+  if (!threads_.empty()) {
+    stop();
+    close();
+    join();
+  }
+}
+
+void SharedSearch::start() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = static_cast<int>(workers_.size());
+  }
+  for (auto& w : workers_)
+    threads_.emplace_back([this, worker = w.get()] {
+      worker->run();
+      worker_ended();
+    });
+}
+
+Box initial_search_box(const LiftedSystem& system) {
   // Without constraints every box is a solution set: the cover at sigma would never end.
   if (system.form.system.constraints().empty())
     throw InputError("", "the system has no constraints (every point of the domain solves it)");
@@ -326,18 +516,69 @@ SolveResult solve(const LiftedSystem& system, const SolverOptions& options) {
       throw InputError("variable '" + system.names[i] + "'",
                        "unbounded domain " + initial[i].to_string() +
                            " that the constraints do not bound; give it a finite domain");
-  const KrawczykOperator krawczyk(system.form.system);  // read-only: shared by the workers
-  SharedSearch shared(system, options);
-  if (!initial.is_empty()) shared.push(std::move(initial));
-  const int threads = std::max(1, options.threads);
-  std::vector<std::unique_ptr<Worker>> workers;
-  for (int t = 0; t < threads; ++t)
-    workers.push_back(std::make_unique<Worker>(system, options, krawczyk, shared));
-  std::vector<std::thread> running;
-  for (int t = 1; t < threads; ++t) running.emplace_back([&, t] { workers[t]->run(); });
-  workers[0]->run();
-  for (auto& r : running) r.join();
-  return shared.result(krawczyk.applies());
+  return initial;
+}
+
+Search::Search(const LiftedSystem& system, const SolverOptions& options, bool wait_for_work)
+    : shared_(std::make_unique<SharedSearch>(system, options, wait_for_work)) {}
+Search::~Search() = default;
+void Search::add_open(std::vector<Box> boxes) { shared_->add_open(std::move(boxes)); }
+void Search::add_state(const SearchState& state) { shared_->add_state(state, false); }
+void Search::start() { shared_->start(); }
+void Search::stop() { shared_->stop(); }
+void Search::close() { shared_->close(); }
+void Search::join() { shared_->join(); }
+bool Search::finished() const { return shared_->finished(); }
+bool Search::idle() const { return shared_->idle(); }
+long Search::queued() const { return shared_->queued(); }
+long Search::processed() const { return shared_->processed(); }
+bool Search::stopped() const { return shared_->stopped(); }
+std::vector<Box> Search::donate(std::size_t max_count) { return shared_->donate(max_count); }
+SearchState Search::snapshot() const { return shared_->snapshot(); }
+SolveResult Search::result() const { return shared_->result(); }
+
+namespace {
+
+// Runs a prepared search to its end, writing checkpoints on the way and at the end.
+SolveResult run_to_end(SharedSearch& shared, const SolverOptions& options) {
+  shared.start();
+  try {
+    const double interval = options.checkpoint ? std::max(0.01, options.checkpoint_interval) : 1;
+    while (!shared.wait_for_end(interval))
+      if (options.checkpoint) options.checkpoint(shared.snapshot());
+  } catch (...) {
+    shared.stop();
+    shared.join();
+    throw;
+  }
+  shared.join();
+  if (options.checkpoint) options.checkpoint(shared.snapshot());
+  return shared.result();
+}
+
+}  // namespace
+
+SolveResult solve(const LiftedSystem& system, const SolverOptions& options) {
+  Box initial = initial_search_box(system);
+  SharedSearch shared(system, options, false);
+  if (!initial.is_empty()) shared.add_open({std::move(initial)});
+  return run_to_end(shared, options);
+}
+
+SolveResult resume(const LiftedSystem& system, const SearchState& state,
+                   const SolverOptions& options) {
+  initial_search_box(system);  // the same checks as a fresh search
+  for (const auto& b : state.open_boxes)
+    if (b.size() != system.size) throw InputError("", "an open box does not fit the system");
+  SharedSearch shared(system, options, false);
+  shared.add_state(state, true);
+  return run_to_end(shared, options);
+}
+
+double peak_memory_mb() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
 
 }  // namespace allgrasp

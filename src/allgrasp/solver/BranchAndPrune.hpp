@@ -3,11 +3,14 @@
 // split the widest original variable, and never discard a box that may hold a solution.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "allgrasp/interval/Box.hpp"
+#include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 
 namespace allgrasp {
@@ -18,6 +21,16 @@ struct SolverOptions {
   long max_boxes = 0;          // stop after this many boxes (0: no limit)
   int threads = 1;             // workers over one shared box queue, each with its own LP
   double time_limit = 0;       // seconds (0: no limit)
+  // Below this many open boxes workers take the oldest (widest) box, which spreads independent
+  // subtrees over workers and ranks; above it the newest (depth-first), so the queue stops
+  // growing.
+  long max_open_boxes = 100000;
+  // Set (by a signal handler, say) to stop: workers abandon their boxes back to the queue.
+  const std::atomic<bool>* stop_request = nullptr;
+  // Called every checkpoint_interval seconds, and once at the end, with a state from which
+  // the search can continue (every open box, also those in workers, and every solution).
+  std::function<void(const struct SearchState&)> checkpoint;
+  double checkpoint_interval = 5;
   bool use_linear_relaxation = true;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
@@ -35,7 +48,19 @@ struct SolverStatistics {
   long lp_solved = 0;
   long infeasible_uncertified = 0;
   long bounds_dropped = 0;
+  long peak_open_boxes = 0;   // queued plus in workers, at the fullest
+  double peak_memory_mb = 0;  // peak resident set of the process (the largest rank's)
   double seconds = 0;
+};
+
+// A search at one moment: enough to continue it (checkpoint, resume) or merge it with another
+// (ranks of a distributed search).
+struct SearchState {
+  std::vector<Box> open_boxes;  // over all lifted variables: queued and in workers
+  std::vector<KrawczykOperator::Certificate> certificates;  // one per certified solution
+  std::vector<Box> certified_regions;                       // each holds one recorded solution
+  std::vector<Box> uncertified;  // solution boxes over the normal form, not yet merged
+  SolverStatistics statistics;   // counts so far (seconds: the search's time so far)
 };
 
 struct SolutionBox {
@@ -53,6 +78,49 @@ struct SolveResult {
   bool square = false;  // as many equations as variables (isolated solutions expected)
 };
 
+// Checks that the system can be searched (constraints, bounded domains) and returns its
+// initial box, contracted (empty when the system has no solution in the domain).
+Box initial_search_box(const LiftedSystem& system);
+
+// One process's search: worker threads over one shared queue. solve() runs it to the end; a
+// distributed search keeps it waiting for boxes from other ranks and moves boxes in and out.
+class Search {
+ public:
+  // wait_for_work: idle workers wait for add_open() or close() instead of ending the search.
+  Search(const LiftedSystem& system, const SolverOptions& options, bool wait_for_work = false);
+  ~Search();
+  Search(const Search&) = delete;
+  Search& operator=(const Search&) = delete;
+
+  void add_open(std::vector<Box> boxes);
+  // Adds a state's boxes and solutions, recording certificates as if found here.
+  void add_state(const SearchState& state);
+  void start();  // launches the workers
+  void stop();   // workers abandon their boxes back to the queue and end
+  void close();  // no more boxes will come: workers end once idle
+  void join();   // waits for the workers (after they ended on their own, stop() or close())
+  bool finished() const;  // every worker has ended
+
+  bool idle() const;  // no box queued and none in a worker
+  long queued() const;
+  long processed() const;
+  bool stopped() const;
+  // Up to max_count of the oldest queued boxes, taken out (work for another rank).
+  std::vector<Box> donate(std::size_t max_count);
+
+  SearchState snapshot() const;
+  SolveResult result() const;
+
+ private:
+  std::unique_ptr<class SharedSearch> shared_;
+};
+
 SolveResult solve(const LiftedSystem& system, const SolverOptions& options = {});
+// The same, continuing from a state (a checkpoint) instead of the initial box.
+SolveResult resume(const LiftedSystem& system, const SearchState& state,
+                   const SolverOptions& options = {});
+
+// Peak resident memory of this process so far, in megabytes.
+double peak_memory_mb();
 
 }  // namespace allgrasp
