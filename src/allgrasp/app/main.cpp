@@ -3,12 +3,16 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
@@ -73,26 +77,59 @@ std::string solution_table(const PolynomialSystem& system, const SolveResult& re
   return out;
 }
 
-// solve(), with the input errors it raises (no constraints, an unbounded variable) naming the
-// file they come from.
-SolveResult solve_input(const std::string& file, const LiftedSystem& lifted,
-                        const SolverOptions& options) {
+// Set by SIGINT and SIGTERM: the search stops cleanly (status stopped, checkpoint written).
+std::atomic<bool> stop_signal = false;
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_stop_signal(int) { stop_signal.store(true); }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Checkpoint and resume files of one run.
+struct Persistence {
+  std::string checkpoint, resume;
+  double interval = 5;
+};
+
+// The search, from the initial box or a checkpoint, writing checkpoints when asked, with the
+// input errors it raises (no constraints, an unbounded variable) naming the file they come from.
+SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, SolverOptions options,
+                        const Persistence& persistence) {
+  const std::string fingerprint = search_fingerprint(lifted, options.sigma);
+  options.stop_request = &stop_signal;
+  options.checkpoint_interval = persistence.interval;
+  if (!persistence.checkpoint.empty())
+    options.checkpoint = [&](const SearchState& state) {
+      write_checkpoint(persistence.checkpoint, state, fingerprint, lifted.size);
+    };
+  install_stop_handlers();
+  // Read before the search, so that its errors name the checkpoint, not the system.
+  std::optional<SearchState> state;
+  if (!persistence.resume.empty())
+    state = read_checkpoint(persistence.resume, fingerprint, lifted.size);
   try {
-    return solve(lifted, options);
+    return state ? resume(lifted, *state, options) : solve(lifted, options);
   } catch (const InputError& e) {
+    if (!persistence.checkpoint.empty() && e.where() == persistence.checkpoint) throw;
     throw InputError(e.where().empty() ? file : file + ": " + e.where(), e.problem());
   }
 }
 
 int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path,
-              bool table) {
+              bool table, const Persistence& persistence) {
   const PolynomialSystem system = read_minibex_file(file);
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
-  const SolveResult result = solve_input(file, lifted, options);
+  const SolveResult result = solve_input(file, lifted, options, persistence);
   const auto json = solution_json(form.system, result);
   if (table) {
     std::cout << solution_table(form.system, result);
@@ -126,7 +163,7 @@ GraspProblem load_grasp_problem(const std::string& grasp_file, const std::string
 }
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
-              bool sigma_given, const std::string& json_path) {
+              bool sigma_given, const std::string& json_path, const Persistence& persistence) {
   const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
@@ -134,7 +171,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
-  const SolveResult result = solve_input(grasp_file, lifted, options);
+  const SolveResult result = solve_input(grasp_file, lifted, options, persistence);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
   write_output(json_path, json.dump(1) + "\n");
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
@@ -208,6 +245,25 @@ int main(int argc, char** argv) {
   grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
       ->check(CLI::NonNegativeNumber);
 
+  Persistence persistence;
+  for (auto* command : {solve_cmd, grasp_cmd}) {
+    SolverOptions& o = command == solve_cmd ? options : grasp_options;
+    command
+        ->add_option("--max-open-boxes", o.max_open_boxes,
+                     "above this many open boxes, search depth-first so that they stop growing")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option(
+        "--checkpoint", persistence.checkpoint,
+        "write the open boxes and solutions to this file now and then (atomically)");
+    command
+        ->add_option("--checkpoint-interval", persistence.interval, "seconds between checkpoints")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--resume", persistence.resume,
+                        "continue the search saved in this checkpoint file");
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -215,7 +271,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) {
-      return run_solve(file, options, json_path, table);
+      return run_solve(file, options, json_path, table, persistence);
     }
     if (*export_cmd) {
       const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
@@ -227,7 +283,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*grasp_cmd)
-      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path);
+      return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path,
+                       persistence);
     if (*normal_cmd) {
       const NormalForm form = to_normal_form(read_minibex_file(normal_file));
       std::cout << to_minibex(form.system, "normal form of " + normal_file);

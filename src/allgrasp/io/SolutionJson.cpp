@@ -62,6 +62,8 @@ nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& 
                                   [](const SolutionBox& s) { return s.certified; })},
       {"lp_infeasible_uncertified", st.infeasible_uncertified},
       {"lp_bounds_dropped", st.bounds_dropped},
+      {"peak_open_boxes", st.peak_open_boxes},
+      {"peak_memory_mb", st.peak_memory_mb},
       {"wall_seconds", st.seconds}};
   return out;
 }
