@@ -16,6 +16,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# Distributed search over the ranks of an MPI job (OpenMPI from Debian).
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
 
 # Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
@@ -30,7 +32,7 @@ add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
 target_include_directories(allgrasp_core PUBLIC src)
 target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
 target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
-                      Threads::Threads)
+                      Threads::Threads MPI::MPI_CXX)
 
 add_executable(allgrasp src/allgrasp/app/main.cpp)
 target_compile_options(allgrasp PRIVATE ${ALLGRASP_WARNINGS})

@@ -17,6 +17,7 @@
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/DistributedSearch.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/InputError.hpp"
@@ -91,6 +92,10 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// This process's place in an MPI job (one rank of one when started without mpirun).
+const MpiSession* mpi = nullptr;
+bool leading() { return !mpi || mpi->rank() == 0; }
+
 // Checkpoint and resume files of one run.
 struct Persistence {
   std::string checkpoint, resume;
@@ -111,9 +116,10 @@ SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, Sol
   install_stop_handlers();
   // Read before the search, so that its errors name the checkpoint, not the system.
   std::optional<SearchState> state;
-  if (!persistence.resume.empty())
+  if (!persistence.resume.empty() && leading())
     state = read_checkpoint(persistence.resume, fingerprint, lifted.size);
   try {
+    if (mpi && mpi->distributed()) return solve_distributed(lifted, options, state);
     return state ? resume(lifted, *state, options) : solve(lifted, options);
   } catch (const InputError& e) {
     if (!persistence.checkpoint.empty() && e.where() == persistence.checkpoint) throw;
@@ -130,6 +136,7 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);
+  if (!leading()) return 0;
   const auto json = solution_json(form.system, result);
   if (table) {
     std::cout << solution_table(form.system, result);
@@ -172,6 +179,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
   const SolveResult result = solve_input(grasp_file, lifted, options, persistence);
+  if (!leading()) return 0;
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result));
   write_output(json_path, json.dump(1) + "\n");
   std::fprintf(stderr, "%s: %s, dimension %d, %zu solution boxes, %ld boxes, %ld LPs, %.3f s\n",
@@ -183,7 +191,15 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
 
 }  // namespace
 
+// Bad input or a failure on one rank ends the whole job (the others would wait for it).
+int fail(int code) {
+  if (mpi && mpi->distributed()) mpi->abort(code);
+  return code;
+}
+
 int main(int argc, char** argv) {
+  const MpiSession session(argc, argv);
+  mpi = &session;
   CLI::App app{
       "allgrasp: every configuration of a robot hand for a precision grasp, and a complete "
       "solver for polynomial systems"};
@@ -292,10 +308,10 @@ int main(int argc, char** argv) {
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "allgrasp: error: %s\n", e.what());
-    return 2;
+    return fail(2);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "allgrasp: internal error: %s\n", e.what());
-    return 3;
+    return fail(3);
   }
   return 0;
 }

@@ -523,7 +523,9 @@ Search::Search(const LiftedSystem& system, const SolverOptions& options, bool wa
     : shared_(std::make_unique<SharedSearch>(system, options, wait_for_work)) {}
 Search::~Search() = default;
 void Search::add_open(std::vector<Box> boxes) { shared_->add_open(std::move(boxes)); }
-void Search::add_state(const SearchState& state) { shared_->add_state(state, false); }
+void Search::add_state(const SearchState& state, bool resumed) {
+  shared_->add_state(state, resumed);
+}
 void Search::start() { shared_->start(); }
 void Search::stop() { shared_->stop(); }
 void Search::close() { shared_->close(); }

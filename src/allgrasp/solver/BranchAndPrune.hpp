@@ -93,8 +93,9 @@ class Search {
   Search& operator=(const Search&) = delete;
 
   void add_open(std::vector<Box> boxes);
-  // Adds a state's boxes and solutions, recording certificates as if found here.
-  void add_state(const SearchState& state);
+  // Adds a state's boxes and solutions, recording certificates as if found here. resumed: the
+  // state is this search's own past (its time and peak go on); otherwise another rank's.
+  void add_state(const SearchState& state, bool resumed = false);
   void start();  // launches the workers
   void stop();   // workers abandon their boxes back to the queue and end
   void close();  // no more boxes will come: workers end once idle
