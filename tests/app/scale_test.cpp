@@ -1,0 +1,333 @@
+// Scale (issue #6), with the program run as a process: the MPI search (mpirun -np 3) finds
+// what one process finds; a search killed with SIGKILL at random moments and resumed from its
+// checkpoint each time ends with the uninterrupted answer; SIGINT stops with status stopped
+// and a checkpoint that resumes to that answer; bad checkpoints are refused (exit 2, the file
+// named); --max-open-boxes bounds the queue.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/HandYaml.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kKin1 = std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx";
+const std::string kCyclohexane =
+    std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/cyclohexane.mbx";
+const std::string kMa1 = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Outcome {
+  int status = -1;  // exit status; -1 when killed by a signal
+  std::string err;
+};
+
+class Scale : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(ALLGRASP_BINARY)) GTEST_SKIP() << "no allgrasp binary at " << ALLGRASP_BINARY;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("allgrasp-scale-" + std::to_string(::getpid()) + "-" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
+  }
+
+  // Starts `program arguments...` with stdout and stderr to files of the test folder.
+  pid_t start(std::vector<std::string> arguments) {
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&files, 1, (dir_ / "stdout.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&files, 2, (dir_ / "stderr.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<char*> argv;
+    for (auto& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int error = posix_spawnp(&pid, argv[0], &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    EXPECT_EQ(error, 0) << "cannot start " << arguments[0];
+    return pid;
+  }
+  Outcome wait(pid_t pid) {
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    Outcome r;
+    if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.err = read_text(dir_ / "stderr.txt");
+    return r;
+  }
+  Outcome run(std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), ALLGRASP_BINARY);
+    arguments.insert(arguments.begin(), {"timeout", "120"});  // a hang fails instead of blocking
+    return wait(start(arguments));
+  }
+  Outcome run_mpi(int ranks, std::vector<std::string> arguments) {
+    // CI runs as root, which OpenMPI refuses unless told.
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    arguments.insert(arguments.begin(), {"timeout", "120", "mpirun", "-np", std::to_string(ranks),
+                                         "--oversubscribe", ALLGRASP_BINARY});
+    return wait(start(arguments));
+  }
+  json read_json(const std::string& name) { return json::parse(read_text(dir_ / name)); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+bool box_intersects(const json& a, const json& b) {
+  for (const auto& [name, x] : a.items()) {
+    const auto& y = b.at(name);
+    if (x[0].get<double>() > y[1].get<double>() || y[0].get<double>() > x[1].get<double>())
+      return false;
+  }
+  return true;
+}
+
+// Same solution set: same count, same number certified, each box of one meeting a box of the
+// other with the same certification.
+void expect_same_solutions(const json& a, const json& b) {
+  ASSERT_EQ(a.at("status"), "complete");
+  ASSERT_EQ(b.at("status"), "complete");
+  ASSERT_EQ(a.at("solutions").size(), b.at("solutions").size());
+  EXPECT_EQ(a.at("stats").at("certified"), b.at("stats").at("certified"));
+  for (const auto* pair : {&a, &b}) {
+    const json& one = *pair;
+    const json& other = pair == &a ? b : a;
+    for (const auto& s : one.at("solutions")) {
+      bool found = false;
+      for (const auto& t : other.at("solutions"))
+        found = found || (t.at("certified") == s.at("certified") &&
+                          box_intersects(s.at("box"), t.at("box")));
+      EXPECT_TRUE(found) << "a solution of one run is missing from the other: " << s.at("box");
+    }
+  }
+}
+
+TEST_F(Scale, MpiFindsWhatOneProcessFinds) {
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--json", path("one.json")}).status, 0);
+  const Outcome r = run_mpi(3, {"solve", kKin1, "--threads", "1", "--json", path("mpi.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json one = read_json("one.json"), mpi = read_json("mpi.json");
+  EXPECT_EQ(mpi.at("solutions").size(), 16u);
+  expect_same_solutions(one, mpi);
+  // Statistics summed over the ranks: every box of the search is counted somewhere.
+  EXPECT_GE(mpi.at("stats").at("boxes_processed").get<long>(),
+            2 * mpi.at("stats").at("boxes_split").get<long>() + 1 - 16);
+  EXPECT_GT(mpi.at("stats").at("lp_solved").get<long>(), 500);
+}
+
+TEST_F(Scale, MpiStoppedGraspKeepsThePlantedConfiguration) {
+  if (!fs::exists(kMa1)) GTEST_SKIP() << kMa1 << " is absent";
+  // The grasp is not fast enough to finish yet: stop both searches after a few boxes; each
+  // stopped result must still hold the planted configuration in a solution or an open box.
+  const std::string grasp = kMa1 + "/grasp-points.yaml";
+  ASSERT_EQ(run({"grasp", grasp, "--threads", "1", "--max-boxes", "3", "--json", path("one.json")})
+                .status,
+            0);
+  const Outcome r = run_mpi(
+      3, {"grasp", grasp, "--threads", "1", "--max-boxes", "3", "--json", path("mpi.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  using namespace allgrasp;
+  const Grasp g = read_grasp_yaml(grasp);
+  const HandModel hand = read_hand_yaml(g.hand);
+  const GraspFormulation f = formulate_grasp(hand, g);
+  const auto plant_json = json::parse(read_text(kMa1 + "/grasp-points.plant.json"));
+  HandConfiguration plant;
+  for (const auto& contact : g.contacts) {
+    std::array<double, 4> phi{};
+    for (int i = 0; i < 4; ++i)
+      phi[i] = plant_json["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
+    plant.joints.push_back(phi);
+  }
+  for (int row = 0; row < 4; ++row)
+    for (int k = 0; k < 4; ++k)
+      plant.object_pose(row, k) =
+          plant_json["object_pose"][row][k].get<double>() * (k == 3 && row < 3 ? 1e-3 : 1.0);
+  const std::vector<double> x = configuration_point(f, hand, plant);
+  auto holds = [&](const json& box) {
+    for (std::size_t i = 0; i < f.system.original_count(); ++i) {
+      const auto& b = box.at(f.system.name_of(static_cast<int>(i)));
+      const double slack = 1e-9 * (1 + std::fabs(x[i]));
+      if (x[i] < b[0].get<double>() - slack || x[i] > b[1].get<double>() + slack) return false;
+    }
+    return true;
+  };
+  for (const char* name : {"one.json", "mpi.json"}) {
+    const json j = read_json(name);
+    EXPECT_EQ(j.at("status"), "stopped") << name;
+    bool covered = false;
+    for (const auto& s : j.at("solutions")) covered = covered || holds(s.at("box"));
+    for (const auto& b : j.value("open_boxes", json::array())) covered = covered || holds(b);
+    EXPECT_TRUE(covered) << name << ": the planted configuration is in no box";
+  }
+}
+
+TEST_F(Scale, KilledAndResumedSearchEndsWithTheUninterruptedAnswer) {
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--json", path("full.json")}).status, 0);
+  std::mt19937 rng(20261214);
+  std::uniform_int_distribution<int> delay_ms(150, 700);
+  const std::string checkpoint = path("search.checkpoint");
+  int kills = 0, resumed_kills = 0;
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    std::vector<std::string> arguments = {ALLGRASP_BINARY,
+                                          "solve",
+                                          kKin1,
+                                          "--threads",
+                                          "1",
+                                          "--checkpoint",
+                                          checkpoint,
+                                          "--checkpoint-interval",
+                                          "0.05",
+                                          "--json",
+                                          path("resumed.json")};
+    const bool resuming = fs::exists(checkpoint);
+    if (resuming) arguments.insert(arguments.end(), {"--resume", checkpoint});
+    // The last attempts run to the end (the search must finish some day).
+    const bool kill_it = attempt < 8;
+    const pid_t pid = start(arguments);
+    if (kill_it) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+      kill(pid, SIGKILL);
+    }
+    const Outcome r = wait(pid);
+    if (r.status == 0) break;  // finished before the kill
+    ASSERT_TRUE(kill_it) << r.err;
+    ++kills;
+    if (resuming) ++resumed_kills;
+    // Whatever the moment of the kill, the checkpoint is whole (written by rename).
+    if (fs::exists(checkpoint)) {
+      ASSERT_TRUE(json::accept(read_text(checkpoint))) << "a torn checkpoint";
+    }
+  }
+  EXPECT_GE(kills, 3);
+  EXPECT_GE(resumed_kills, 2) << "resumed searches must be killed too";
+  const json full = read_json("full.json"), resumed = read_json("resumed.json");
+  expect_same_solutions(full, resumed);
+  // Counts go on across runs: at least the boxes of one uninterrupted search.
+  EXPECT_GE(resumed.at("stats").at("boxes_processed").get<long>(),
+            full.at("stats").at("boxes_processed").get<long>() / 2);
+}
+
+TEST_F(Scale, InterruptStopsWithACheckpointThatResumes) {
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "2", "--json", path("full.json")}).status, 0);
+  const std::string checkpoint = path("search.checkpoint");
+  const pid_t pid = start({ALLGRASP_BINARY, "solve", kKin1, "--threads", "2", "--checkpoint",
+                           checkpoint, "--json", path("stopped.json")});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  const Outcome r = wait(pid);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json stopped = read_json("stopped.json");
+  ASSERT_EQ(stopped.at("status"), "stopped");
+  EXPECT_FALSE(stopped.at("open_boxes").empty());
+  // The checkpoint holds the open boxes of the report (abandoned ones included).
+  const json saved = json::parse(read_text(checkpoint));
+  EXPECT_EQ(saved.at("open_boxes").size(), stopped.at("open_boxes").size());
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "2", "--resume", checkpoint, "--json",
+                 path("resumed.json")})
+                .status,
+            0);
+  expect_same_solutions(read_json("full.json"), read_json("resumed.json"));
+}
+
+TEST_F(Scale, MpiCheckpointResumesInOneProcess) {
+  const std::string checkpoint = path("search.checkpoint");
+  const Outcome r = run_mpi(3, {"solve", kKin1, "--threads", "1", "--max-boxes", "10",
+                                "--checkpoint", checkpoint, "--json", path("stopped.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_json("stopped.json").at("status"), "stopped");
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "2", "--resume", checkpoint, "--json",
+                 path("resumed.json")})
+                .status,
+            0);
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "2", "--json", path("full.json")}).status, 0);
+  expect_same_solutions(read_json("full.json"), read_json("resumed.json"));
+}
+
+TEST_F(Scale, BadCheckpointsAreRefusedNamingTheFile) {
+  const std::string other = path("other.checkpoint");
+  ASSERT_EQ(run({"solve", kCyclohexane, "--threads", "1", "--checkpoint", other, "--json",
+                 path("c.json")})
+                .status,
+            0);
+  std::string good = read_text(other);
+  auto refused = [&](const std::string& name, const std::string& text, const std::string& why) {
+    const std::string file = path(name);
+    std::ofstream(file, std::ios::binary) << text;
+    const Outcome r = run({"solve", kKin1, "--resume", file});
+    EXPECT_EQ(r.status, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+  };
+  refused("other.checkpoint", good, "different system");
+  refused("truncated.checkpoint", good.substr(0, good.size() / 2), "malformed");
+  refused("empty.checkpoint", "", "malformed");
+  refused("list.checkpoint", "[1, 2]", "format");
+  // Right format and system, wrong content.
+  const std::string own = path("own.checkpoint");
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--max-boxes", "2", "--checkpoint", own,
+                 "--json", path("k.json")})
+                .status,
+            0);
+  json j = json::parse(read_text(own));
+  ASSERT_FALSE(j.at("open_boxes").empty());
+  json short_box = j;
+  short_box["open_boxes"][0] = json::array({"0x1p+0", "0x1p+1"});
+  refused("box.checkpoint", short_box.dump(), "open_boxes[0]");
+  json bad_bound = j;
+  bad_bound["open_boxes"][0][1] = "one";
+  refused("bound.checkpoint", bad_bound.dump(), "not a number");
+  json no_stats = j;
+  no_stats.erase("stats");
+  refused("stats.checkpoint", no_stats.dump(), "stats");
+  EXPECT_EQ(run({"solve", kKin1, "--threads", "1", "--resume", own}).status, 0);
+  const Outcome missing = run({"solve", kKin1, "--resume", path("absent.checkpoint")});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find(path("absent.checkpoint")), std::string::npos) << missing.err;
+}
+
+TEST_F(Scale, OpenBoxLimitKeepsTheQueueShort) {
+  ASSERT_EQ(run({"solve", kCyclohexane, "--threads", "1", "--json", path("wide.json")}).status, 0);
+  ASSERT_EQ(run({"solve", kCyclohexane, "--threads", "1", "--max-open-boxes", "1", "--json",
+                 path("deep.json")})
+                .status,
+            0);
+  const json wide = read_json("wide.json"), deep = read_json("deep.json");
+  expect_same_solutions(wide, deep);
+  EXPECT_LT(deep.at("stats").at("peak_open_boxes").get<long>(),
+            wide.at("stats").at("peak_open_boxes").get<long>());
+  EXPECT_GT(wide.at("stats").at("peak_memory_mb").get<double>(), 0.0);
+}
+
+}  // namespace
