@@ -3,19 +3,24 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/io/ViewerPage.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/DistributedSearch.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/SolutionPath.hpp"
 #include "allgrasp/system/AngleArc.hpp"
@@ -83,26 +88,65 @@ std::string solution_table(const PolynomialSystem& system, const SolveResult& re
   return out;
 }
 
-// solve(), with the input errors it raises (no constraints, an unbounded variable) naming the
-// file they come from.
-SolveResult solve_input(const std::string& file, const LiftedSystem& lifted,
-                        const SolverOptions& options) {
+// Set by SIGINT and SIGTERM: the search stops cleanly (status stopped, checkpoint written).
+std::atomic<bool> stop_signal = false;
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_stop_signal(int) { stop_signal.store(true); }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// This process's place in an MPI job (one rank of one when started without mpirun).
+const MpiSession* mpi = nullptr;
+bool leading() { return !mpi || mpi->rank() == 0; }
+
+// Checkpoint and resume files of one run.
+struct Persistence {
+  std::string checkpoint, resume;
+  double interval = 5;
+};
+
+// The search, from the initial box or a checkpoint, writing checkpoints when asked, with the
+// input errors it raises (no constraints, an unbounded variable) naming the file they come from.
+SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, SolverOptions options,
+                        const Persistence& persistence) {
+  const std::string fingerprint = search_fingerprint(lifted, options.sigma);
+  options.stop_request = &stop_signal;
+  options.checkpoint_interval = persistence.interval;
+  if (!persistence.checkpoint.empty())
+    options.checkpoint = [&](const SearchState& state) {
+      write_checkpoint(persistence.checkpoint, state, fingerprint, lifted.size);
+    };
+  install_stop_handlers();
+  // Read before the search, so that its errors name the checkpoint, not the system.
+  std::optional<SearchState> state;
+  if (!persistence.resume.empty() && leading())
+    state = read_checkpoint(persistence.resume, fingerprint, lifted.size);
   try {
-    return solve(lifted, options);
+    if (mpi && mpi->distributed()) return solve_distributed(lifted, options, state);
+    return state ? resume(lifted, *state, options) : solve(lifted, options);
   } catch (const InputError& e) {
+    if (!persistence.checkpoint.empty() && e.where() == persistence.checkpoint) throw;
     throw InputError(e.where().empty() ? file : file + ": " + e.where(), e.problem());
   }
 }
 
 int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path,
-              bool table) {
+              bool table, const Persistence& persistence) {
   const PolynomialSystem system = read_minibex_file(file);
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
-  const SolveResult result = solve_input(file, lifted, options);
+  const SolveResult result = solve_input(file, lifted, options, persistence);
+  if (!leading()) return 0;
   auto json = solution_json(form.system, result);
   add_components(json, analyse_solutions(form.system, solution_boxes(result),
                                          form.system.original_count(), false, 0));
@@ -177,7 +221,7 @@ struct PathOptions {
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
               bool sigma_given, const std::string& json_path, const PathOptions& paths,
-              bool table) {
+              bool table, const Persistence& persistence) {
   const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
@@ -188,7 +232,8 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
-  const SolveResult result = solve_input(grasp_file, lifted, options);
+  const SolveResult result = solve_input(grasp_file, lifted, options, persistence);
+  if (!leading()) return 0;
   // A curve's points every box width by default: as fine as the cover resolves it. A joint
   // counts as at its limit within one box width (the cover's resolution of cosine and sine).
   const SolutionAnalysis analysis = analyse_solutions(
@@ -208,7 +253,15 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
 
 }  // namespace
 
+// Bad input or a failure on one rank ends the whole job (the others would wait for it).
+int fail(int code) {
+  if (mpi && mpi->distributed()) mpi->abort(code);
+  return code;
+}
+
 int main(int argc, char** argv) {
+  const MpiSession session(argc, argv);
+  mpi = &session;
   CLI::App app{
       "allgrasp: every configuration of a robot hand for a precision grasp, and a complete "
       "solver for polynomial systems"};
@@ -287,6 +340,25 @@ int main(int argc, char** argv) {
   view_cmd->add_option("-o,--output", page_path, "the HTML page to write")->required();
   view_cmd->add_option("--three", three_path, "three.min.js to inline")->capture_default_str();
 
+  Persistence persistence;
+  for (auto* command : {solve_cmd, grasp_cmd}) {
+    SolverOptions& o = command == solve_cmd ? options : grasp_options;
+    command
+        ->add_option("--max-open-boxes", o.max_open_boxes,
+                     "above this many open boxes, search depth-first so that they stop growing")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option(
+        "--checkpoint", persistence.checkpoint,
+        "write the open boxes and solutions to this file now and then (atomically)");
+    command
+        ->add_option("--checkpoint-interval", persistence.interval, "seconds between checkpoints")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--resume", persistence.resume,
+                        "continue the search saved in this checkpoint file");
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -294,7 +366,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) {
-      return run_solve(file, options, json_path, table);
+      return run_solve(file, options, json_path, table, persistence);
     }
     if (*export_cmd) {
       const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
@@ -307,7 +379,7 @@ int main(int argc, char** argv) {
     }
     if (*grasp_cmd)
       return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0, json_path,
-                       path_options, grasp_table_flag);
+                       path_options, grasp_table_flag, persistence);
     if (*view_cmd) {
       write_output(page_path, viewer_page_from_file(view_file, three_path));
       return 0;
@@ -319,10 +391,10 @@ int main(int argc, char** argv) {
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "allgrasp: error: %s\n", e.what());
-    return 2;
+    return fail(2);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "allgrasp: internal error: %s\n", e.what());
-    return 3;
+    return fail(3);
   }
   return 0;
 }
