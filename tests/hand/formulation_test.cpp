@@ -5,24 +5,26 @@
 #include <cmath>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
-#include "hand/grasp_test_support.hpp"
+#include "allgrasp/hand/PlantedGrasp.hpp"
+#include "support/random.hpp"
 
 namespace allgrasp {
 namespace {
 
-using test::plant;
-using test::Planted;
-using test::random_hand;
-using test::regrasp;
 using test::Rng;
+
+// A planted grasp without couplings (the tests add their own).
+PlantedGrasp plant(const HandModel& hand, Rng& rng, int fingers) {
+  return plant_grasp(hand, rng, fingers, {});
+}
 using test::uniform;
 
 TEST(Formulation, PlantedConfigurationSatisfiesEveryConstraint) {
   Rng rng(7);
   for (int trial = 0; trial < 200; ++trial) {
-    const HandModel hand = random_hand(rng);
+    const HandModel hand = random_ma1_like_hand(rng);
     const int fingers = 2 + trial % 3;
-    const Planted p = plant(hand, rng, fingers);
+    const PlantedGrasp p = plant(hand, rng, fingers);
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     EXPECT_EQ(f.expected_dimension, 6 - fingers);
     const std::vector<double> x = configuration_point(f, hand, p.configuration);
@@ -45,8 +47,8 @@ TEST(Formulation, PlantedConfigurationSatisfiesEveryConstraint) {
 
 TEST(Formulation, WrongConfigurationViolatesTheContactEquations) {
   Rng rng(11);
-  const HandModel hand = random_hand(rng);
-  Planted p = plant(hand, rng, 4);
+  const HandModel hand = random_ma1_like_hand(rng);
+  PlantedGrasp p = plant(hand, rng, 4);
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   p.configuration.joints[2][2] += 0.05;  // bend the index finger's middle joint
   const std::vector<double> x = configuration_point(f, hand, p.configuration);
@@ -60,8 +62,8 @@ TEST(Formulation, WrongConfigurationViolatesTheContactEquations) {
 TEST(Formulation, CouplingsReduceTheDimensionAndHoldAtCoupledConfigurations) {
   Rng rng(5);
   for (int trial = 0; trial < 50; ++trial) {
-    const HandModel hand = random_hand(rng);
-    Planted p = plant(hand, rng, 4);
+    const HandModel hand = random_ma1_like_hand(rng);
+    PlantedGrasp p = plant(hand, rng, 4);
     p.grasp.couplings = {{"ring", 3, 4}, {"middle", 3, 4}};
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     EXPECT_EQ(f.expected_dimension, 0);
@@ -80,9 +82,9 @@ TEST(Formulation, CouplingsReduceTheDimensionAndHoldAtCoupledConfigurations) {
       return count;
     };
     // A configuration meeting the couplings, made into a grasp by forward kinematics, holds.
-    Planted q = p;
+    PlantedGrasp q = p;
     for (int j = 0; j < 2; ++j) q.configuration.joints[j][3] = q.configuration.joints[j][2];
-    q = Planted{regrasp(hand, q.configuration), q.configuration};
+    q.grasp = grasp_of_configuration(hand, q.configuration, 4);
     q.grasp.couplings = p.grasp.couplings;
     const GraspFormulation g = formulate_grasp(hand, q.grasp);
     const std::vector<double> x = configuration_point(g, hand, q.configuration);

@@ -7,28 +7,16 @@
 #include <cstdlib>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/PlantedGrasp.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/system/NormalForm.hpp"
-#include "hand/grasp_test_support.hpp"
+#include "support/random.hpp"
 
 namespace allgrasp {
 namespace {
 
-using test::Planted;
 using test::Rng;
-
-// Couples joints a and b of each listed finger in the configuration (phi_b = phi_a) and in the
-// grasp; the contacts are made again by forward kinematics.
-Planted coupled(const HandModel& hand, Planted p, const std::vector<Coupling>& couplings) {
-  for (const auto& k : couplings)
-    for (std::size_t j = 0; j < p.grasp.contacts.size(); ++j)
-      if (p.grasp.contacts[j].finger == k.finger)
-        p.configuration.joints[j][k.second - 1] = p.configuration.joints[j][k.first - 1];
-  p.grasp = test::regrasp(hand, p.configuration);
-  p.grasp.couplings = couplings;
-  return p;
-}
 
 struct Outcome {
   SolveResult result;
@@ -37,7 +25,7 @@ struct Outcome {
   int certified = 0;
 };
 
-Outcome solve_grasp(const HandModel& hand, const Planted& p) {
+Outcome solve_grasp(const HandModel& hand, const PlantedGrasp& p) {
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   EXPECT_EQ(f.expected_dimension, 0);
   const LiftedSystem lifted = lift(to_normal_form(f.system));
@@ -80,8 +68,8 @@ TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
   if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
   Rng rng(2024);
   for (int trial = 0; trial < 3; ++trial) {
-    const HandModel hand = test::random_hand(rng);
-    const Planted p = coupled(hand, test::plant(hand, rng, 4), {{"ring", 3, 4}, {"middle", 3, 4}});
+    const HandModel hand = random_ma1_like_hand(rng);
+    const PlantedGrasp p = plant_grasp(hand, rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -90,9 +78,9 @@ TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
   if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
   Rng rng(77);
   for (int trial = 0; trial < 3; ++trial) {
-    const HandModel hand = test::random_hand(rng);
-    const Planted p = coupled(hand, test::plant(hand, rng, 3),
-                              {{"ring", 3, 4}, {"middle", 3, 4}, {"index", 3, 4}});
+    const HandModel hand = random_ma1_like_hand(rng);
+    const PlantedGrasp p =
+        plant_grasp(hand, rng, 3, {{"ring", 3, 4}, {"middle", 3, 4}, {"index", 3, 4}});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -100,12 +88,12 @@ TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
 TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
   Rng rng(78);
   for (int trial = 0; trial < 3; ++trial) {
-    HandModel hand = test::random_hand(rng);
+    HandModel hand = random_ma1_like_hand(rng);
     // phi_2 = phi_3 = phi_4 needs ranges that overlap.
     for (auto& finger : hand.fingers)
       finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
-    const Planted p = coupled(hand, test::plant(hand, rng, 2),
-                              {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+    const PlantedGrasp p = plant_grasp(
+        hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
