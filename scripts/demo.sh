@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
-# The README's main example: every inverse-kinematics solution of a planar 2R arm, then the
-# 16 postures of the 6R arm "kin1", each certified.
+# The README's examples: the MA-I hand's isolated-solution grasp (the paper's first experiment),
+# then every inverse-kinematics solution of a planar 2R arm and the 16 postures of the 6R arm
+# "kin1", each certified.
 set -euo pipefail
 build="${1:-build}"
 cd "$(dirname "$0")/.."
+ma1=../shared/data/ma1/grasp-points.yaml
+if [ -f "$ma1" ]; then
+  # Not yet complete in seconds (issue #4): the search stops at the time limit and lists the
+  # configurations found so far, each certified; status 'stopped' says the list may be partial.
+  limit="${ALLGRASP_DEMO_TIME_LIMIT:-60}"
+  echo "== $ma1: MA-I hand, ring and middle fingers coupled (search stopped after ${limit} s)"
+  "$build/allgrasp" grasp "$ma1" --table --time-limit "$limit"
+  echo
+else
+  echo "== $ma1 is absent (the project's shared reference data): skipping the MA-I grasp"
+fi
 echo "== examples/planar-2r-ik.mbx: the two elbow postures (angles in radians)"
 "$build/allgrasp" solve examples/planar-2r-ik.mbx --table
 echo
