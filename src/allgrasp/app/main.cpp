@@ -220,8 +220,8 @@ struct PathOptions {
 };
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
-              bool sigma_given, const std::string& json_path, const PathOptions& paths,
-              bool table, const Persistence& persistence) {
+              bool sigma_given, const std::string& json_path, const PathOptions& paths, bool table,
+              const Persistence& persistence) {
   const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
