@@ -3,7 +3,8 @@
 // LPs per box and seconds, next to the expected count when one is known. Expected counts
 // come from a line "// expected-solutions: N" in the file, or from --expect NAME=N.
 //
-//   bench_systems [--time-limit T] [--threads N] [--expect Kin1.bch=16 ...] FILE_OR_FOLDER...
+//   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--expect Kin1.bch=16 ...]
+//   FILE_OR_FOLDER...
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -40,12 +41,15 @@ std::string expected_in_file(const fs::path& path) {
 int main(int argc, char** argv) {
   double time_limit = 300;
   int threads = 1;
+  bool split_by_smear = false;
   std::map<std::string, std::string> expected;
   std::vector<fs::path> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc) {
       threads = std::stoi(argv[++i]);
+    } else if (a == "--split-by-smear") {
+      split_by_smear = true;
     } else if (a == "--time-limit" && i + 1 < argc) {
       time_limit = std::stod(argv[++i]);
     } else if (a == "--expect" && i + 1 < argc) {
@@ -72,6 +76,7 @@ int main(int argc, char** argv) {
       SolverOptions options;
       options.time_limit = time_limit;
       options.threads = threads;
+      options.split_by_smear = split_by_smear;
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/MinibexReader.hpp"
 #include "solver_test_support.hpp"
@@ -91,6 +92,45 @@ TEST(PlantedSolution, SquareSystems) {
   }
   // Random systems are regular at the planted point: nearly always it is certified.
   EXPECT_GE(certified_holding, 36);
+}
+
+TEST(PlantedSolution, SquareSystemsWithTheGraspSettings) {
+  // `allgrasp grasp` splits by smear and tries Krawczyk on every box: neither may lose a root.
+  Rng rng(2025);
+  for (int k = 0; k < 30; ++k) {
+    test::PlantedOptions o;
+    o.variables = 2 + k % 3;
+    o.equations = o.variables;
+    o.degree = 2 + (k / 3) % 2;
+    o.inequalities = k % 2;
+    const test::Planted planted = test::planted_system(rng, o);
+    SolverOptions options;
+    options.time_limit = 20;
+    options.split_by_smear = true;
+    options.krawczyk_width = INFINITY;
+    const SolveResult result = test::solve_system(planted.system, options);
+    check_square_result(planted, result, options, "grasp settings, system " + std::to_string(k));
+  }
+}
+
+TEST(PlantedSolution, SmearPicksTheVariableThatSpreadsTheEquations) {
+  // f = x + 100 y - 1 over x in [-2, 2], y in [-1, 1]: x is wider, y spreads f 50 times more.
+  PolynomialSystem system;
+  const int x = system.add_variable({"x", Interval(-2.0, 2.0)});
+  const int y = system.add_variable({"y", Interval(-1.0, 1.0)});
+  system.add_constraint({Polynomial::variable(x) +
+                             Polynomial(Interval(100.0)) * Polynomial::variable(y) -
+                             Polynomial(Interval(1.0)),
+                         Relation::kEqual, 0});
+  const KrawczykOperator k(system);
+  EXPECT_EQ(k.largest_smear(system.domain(), 2), y);
+  EXPECT_EQ(system.domain().widest(2), static_cast<std::size_t>(x));
+  // Only x may be chosen: then it is x.
+  EXPECT_EQ(k.largest_smear(system.domain(), 1), x);
+  // Nothing of nonzero width: no choice.
+  Box point = system.domain();
+  point[x] = Interval(0.5);
+  EXPECT_EQ(k.largest_smear(point, 1), -1);
 }
 
 TEST(PlantedSolution, SquareSystemsWithInequalities) {

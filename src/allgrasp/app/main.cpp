@@ -229,6 +229,9 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   // Newton reaches grasp solutions from wide boxes (measured on MA-I: solutions appear
   // within the first hundred boxes instead of never in 1500), so try Krawczyk on every box.
   options.krawczyk_width = INFINITY;
+  // Splitting by smear: on MA-I grasp-points (one thread, 420 s) it closed 278 boxes where
+  // splitting the widest closed 110 (163 open against 296).
+  options.split_by_smear = true;
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
@@ -290,6 +293,8 @@ int main(int argc, char** argv) {
   solve_cmd
       ->add_option("--time-limit", options.time_limit, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  solve_cmd->add_flag("--split-by-smear", options.split_by_smear,
+                      "split the variable with the largest relative smear, not the widest");
   solve_cmd->add_flag("--table", table,
                       "print a table of the solutions (angles in radians) instead of JSON");
   solve_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")

@@ -437,7 +437,14 @@ class SearchWorker {
     if (box.is_empty() || inside_certified(box)) return {};
     if (box.max_width(system_.original_count) < options_.sigma)
       return {Outcome::kSolution, head(box, system_.form_count), {}};
-    auto [left, right] = box.bisect(box.widest(system_.original_count));
+    int split = -1;
+    if (options_.split_by_smear) {
+      split = krawczyk_.largest_smear(box, system_.original_count);
+      // A variable narrower than sigma cannot be the one to split (it would never end).
+      if (split >= 0 && !(box[split].width() >= options_.sigma)) split = -1;
+    }
+    if (split < 0) split = static_cast<int>(box.widest(system_.original_count));
+    auto [left, right] = box.bisect(split);
     system_.complete(left);
     system_.complete(right);
     return {Outcome::kSplit, std::move(left), std::move(right)};

@@ -38,6 +38,9 @@ struct SolverOptions {
   // tried (square systems). Small by default: on large boxes they seldom pay for themselves.
   // Problems whose solutions Newton reaches from far (grasps) set it to infinity.
   double krawczyk_width = 0.05;
+  // Split the original variable with the largest relative smear (KrawczykOperator::
+  // largest_smear) instead of the widest one.
+  bool split_by_smear = false;
   // Merge touching uncertified solution boxes of a square system into one (a singular root).
   bool merge_uncertified = true;
   // Called now and then with the running statistics (progress display).

@@ -164,4 +164,29 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_around(
   return certify_near(point);
 }
 
+int KrawczykOperator::largest_smear(const Box& box, std::size_t count) const {
+  std::vector<double> smear(count, 0.0);
+  std::vector<double> row;
+  for (std::size_t i = 0; i < equations_.size(); ++i) {
+    row.assign(derivative_[i].size(), 0.0);
+    double total = 0;
+    for (std::size_t k = 0; k < derivative_[i].size(); ++k) {
+      const auto& [j, d] = derivative_[i][k];
+      const double w = box[j].width();
+      if (!(w > 0)) continue;
+      row[k] = d.evaluate(box).magnitude() * w;
+      if (std::isfinite(row[k])) total += row[k];
+    }
+    if (!(total > 0) || !std::isfinite(total)) continue;
+    for (std::size_t k = 0; k < derivative_[i].size(); ++k) {
+      const int j = derivative_[i][k].first;
+      if (static_cast<std::size_t>(j) < count && std::isfinite(row[k])) smear[j] += row[k] / total;
+    }
+  }
+  int best = -1;
+  for (std::size_t j = 0; j < count; ++j)
+    if (smear[j] > 0 && (best < 0 || smear[j] > smear[best])) best = static_cast<int>(j);
+  return best;
+}
+
 }  // namespace allgrasp

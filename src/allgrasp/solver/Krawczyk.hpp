@@ -42,6 +42,12 @@ class KrawczykOperator {
   // certified one); falls back to certify_near when the larger region cannot be proven.
   std::optional<Certificate> certify_around(const Box& box, const std::vector<double>& point) const;
 
+  // The variable among the first `count` with the largest relative smear over `box`:
+  // sum over equations i of |d f_i / d x_j| w(x_j) / sum_k |d f_i / d x_k| w(x_k), the share of
+  // each equation's spread that x_j's width causes (the "smearsumrel" rule of Kearfott and
+  // Novoa 1990, as in IBEX). -1 when no equation depends on a variable of nonzero width.
+  int largest_smear(const Box& box, std::size_t count) const;
+
  private:
   // Applies K to an enclosure of the root until it stops shrinking.
   Box tighten(Box enclosure) const;
