@@ -20,6 +20,7 @@
 
 #include "allgrasp/hand/LocalGraspSolver.hpp"
 #include "allgrasp/hand/PlantedGrasp.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 
 namespace fs = std::filesystem;
@@ -59,29 +60,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-HandConfiguration read_configuration(const nlohmann::json& joints, const nlohmann::json& pose,
-                                     const Grasp& grasp, double radians, double metres) {
-  HandConfiguration c;
-  for (const Contact& contact : grasp.contacts) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = joints[contact.finger][i].get<double>() * radians;
-    c.joints.push_back(phi);
-  }
-  for (int row = 0; row < 3; ++row)
-    for (int k = 0; k < 4; ++k)
-      c.object_pose(row, k) = pose[row][k].get<double>() * (k == 3 ? metres : 1.0);
-  return c;
-}
-
-Units units_of(const nlohmann::json& j) {
-  Units u;
-  if (j.contains("units")) {
-    u.length = j["units"].value("length", "m");
-    u.angle = j["units"].value("angle", "rad");
-  }
-  return u;
-}
-
 CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_limit,
                          const fs::path& work) {
   CompleteRun run;
@@ -100,11 +78,10 @@ CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_l
   }
   const auto json = nlohmann::json::parse(std::ifstream(out));
   run.status = json["status"].get<std::string>();
-  const Units units = units_of(json);
+  const Units units = units_from_json(json);
   std::vector<HandConfiguration> all;
   for (const auto& s : json["solutions"])
-    all.push_back(read_configuration(s["joints"], s["object_pose"], c.grasp,
-                                     units.radians_per_angle(), units.metres_per_length()));
+    all.push_back(configuration_from_json(s["joints"], s["object_pose"], c.grasp, units));
   // allgrasp decodes angles by atan2, in (-pi, pi]; a joint whose range reaches past pi (the
   // MA-I thumb's) is compared in its limits' turn, as the local results are.
   for (HandConfiguration& configuration : all)
@@ -160,10 +137,7 @@ Case ma1_case(const fs::path& folder) {
   check_grasp_against_hand(c.grasp, c.hand);
   const fs::path plant = folder / "grasp-points.plant.json";
   if (fs::exists(plant)) {
-    const auto json = nlohmann::json::parse(std::ifstream(plant));
-    const Units units = units_of(json);
-    c.planted = read_configuration(json["joints"], json["object_pose"], c.grasp,
-                                   units.radians_per_angle(), units.metres_per_length());
+    c.planted = read_configuration_file(plant.string(), c.grasp);
   }
   return c;
 }

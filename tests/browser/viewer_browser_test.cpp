@@ -227,13 +227,12 @@ TEST_F(ViewerBrowser, PageKinematicsAgreeWithTheLibrary) {
     m.proximal = f["phalanges"][0];
     m.middle = f["phalanges"][1];
     m.tip = vec(f["tip"]);
+    m.tip_normal = vec(f["tip_normal"]);
     std::array<double, 4> phi{};
     const std::string name = f["name"];
     for (int q = 0; q < 4; ++q) phi[q] = point["joints"][name][q].get<double>() * M_PI / 180;
-    const allgrasp::FingerFrames fr = allgrasp::finger_frames(m, phi);
-    Eigen::Matrix3d distal;
-    distal << fr.r2, fr.p4, fr.r2.cross(fr.p4);
-    const Eigen::Vector3d tip = m.base + m.proximal * fr.p2 + m.middle * fr.p3 + distal * m.tip;
+    const Eigen::Vector3d tip =
+        allgrasp::fingertip_contact(m, allgrasp::finger_frames(m, phi)).point;
     Eigen::Matrix4d T;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) T(r, c) = point["object_pose"][r][c];

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/solver/SolutionPath.hpp"
@@ -22,21 +23,6 @@ namespace allgrasp {
 namespace {
 
 const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
-
-HandConfiguration read_plant(const std::string& path, const Grasp& grasp) {
-  const auto j = nlohmann::json::parse(std::ifstream(path));
-  HandConfiguration c;
-  for (const auto& contact : grasp.contacts) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i)
-      phi[i] = j["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
-    c.joints.push_back(phi);
-  }
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k)
-      c.object_pose(r, k) = j["object_pose"][r][k].get<double>() * (k == 3 && r < 3 ? 1e-3 : 1.0);
-  return c;
-}
 
 double distance(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0;
@@ -92,7 +78,7 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
   check_grasp_against_hand(grasp, hand);
   const GraspFormulation f = formulate_grasp(hand, grasp);
   ASSERT_EQ(f.expected_dimension, 1);
-  const HandConfiguration plant = read_plant(kData + "/grasp-curve.plant.json", grasp);
+  const HandConfiguration plant = read_configuration_file(kData + "/grasp-curve.plant.json", grasp);
   const std::vector<double> x0 = configuration_point(f, hand, plant);
 
   const double sigma = 0.02;

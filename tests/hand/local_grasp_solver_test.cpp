@@ -10,6 +10,7 @@
 
 #include "allgrasp/hand/LocalGraspSolver.hpp"
 #include "allgrasp/hand/PlantedGrasp.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "support/random.hpp"
 
@@ -117,17 +118,8 @@ TEST(LocalGraspSolver, ConvergesOnTheMa1PlantFromNearby) {
   const Grasp grasp = read_grasp_yaml(data + "/grasp-points.yaml");
   const HandModel hand = read_hand_yaml(grasp.hand);
   check_grasp_against_hand(grasp, hand);
-  const auto plant = nlohmann::json::parse(std::ifstream(data + "/grasp-points.plant.json"));
-  HandConfiguration planted;
-  for (const Contact& c : grasp.contacts) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = plant["joints"][c.finger][i].get<double>() * M_PI / 180;
-    planted.joints.push_back(phi);
-  }
-  for (int row = 0; row < 3; ++row)
-    for (int k = 0; k < 4; ++k)
-      planted.object_pose(row, k) =
-          plant["object_pose"][row][k].get<double>() * (k == 3 ? 1e-3 : 1);
+  const HandConfiguration planted =
+      read_configuration_file(data + "/grasp-points.plant.json", grasp);
   const LocalGraspSolver solver(hand, grasp);
   Rng rng(5);
   for (int trial = 0; trial < 10; ++trial) {

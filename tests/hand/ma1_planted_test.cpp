@@ -3,31 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 
 namespace allgrasp {
 namespace {
 
 const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
-
-HandConfiguration read_plant(const std::string& path, const Grasp& grasp) {
-  const auto j = nlohmann::json::parse(std::ifstream(path));
-  HandConfiguration c;
-  for (const auto& contact : grasp.contacts) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i)
-      phi[i] = j["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
-    c.joints.push_back(phi);
-  }
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k)
-      c.object_pose(r, k) = j["object_pose"][r][k].get<double>() * (k == 3 && r < 3 ? 1e-3 : 1.0);
-  return c;
-}
 
 class Ma1Planted : public ::testing::TestWithParam<const char*> {};
 
@@ -37,7 +21,8 @@ TEST_P(Ma1Planted, PlantSatisfiesTheFormulation) {
   const Grasp grasp = read_grasp_yaml(kData + "/" + name + ".yaml");
   const HandModel hand = read_hand_yaml(grasp.hand);
   check_grasp_against_hand(grasp, hand);
-  const HandConfiguration plant = read_plant(kData + "/" + name + ".plant.json", grasp);
+  const HandConfiguration plant =
+      read_configuration_file(kData + "/" + name + ".plant.json", grasp);
   const GraspResidual residual = grasp_residual(hand, grasp, plant);
   EXPECT_LT(residual.distance, 1e-9) << "metres";
   EXPECT_LT(residual.normal_angle, 1e-7) << "radians";

@@ -242,6 +242,13 @@ FingerFrames finger_frames(const FingerModel& m, const std::array<double, 4>& ph
   return fr;
 }
 
+FingertipContact fingertip_contact(const FingerModel& m, const FingerFrames& frames) {
+  Eigen::Matrix3d distal;
+  distal << frames.r2, frames.p4, frames.r2.cross(frames.p4);
+  return {m.base + m.proximal * frames.p2 + m.middle * frames.p3 + distal * m.tip,
+          distal * m.tip_normal};
+}
+
 std::vector<double> configuration_point(const GraspFormulation& f, const HandModel& hand,
                                         const HandConfiguration& configuration) {
   std::vector<double> x(f.system.size(), 0.0);
@@ -277,11 +284,7 @@ std::vector<double> configuration_point(const GraspFormulation& f, const HandMod
     x[v.normal_lever] = m.tip_normal.y() * b4 + m.tip_normal.z() * a4;
     x[v.normal_scale] = 1.0;
     const Eigen::Vector3d opposed = -(O * f.object_normals[j]);
-    const FingerFrames fr = finger_frames(m, phi);
-    Eigen::Matrix3d distal;
-    distal << fr.r2, fr.p4, fr.r2.cross(fr.p4);
-    const Eigen::Vector3d tip =
-        (m.base + m.proximal * fr.p2 + m.middle * fr.p3 + distal * m.tip) / f.length_scale;
+    const Eigen::Vector3d tip = fingertip_contact(m, finger_frames(m, phi)).point / f.length_scale;
     for (int k = 0; k < 3; ++k) {
       x[v.opposed_normal[k]] = opposed[k];
       x[v.fingertip[k]] = tip[k];
@@ -304,12 +307,10 @@ GraspResidual grasp_residual(const HandModel& hand, const Grasp& grasp,
   for (std::size_t j = 0; j < grasp.contacts.size(); ++j) {
     const Contact& c = grasp.contacts[j];
     const FingerModel& m = hand.fingers[hand.find(c.finger)];
-    const FingerFrames fr = finger_frames(m, configuration.joints[j]);
-    Eigen::Matrix3d distal;
-    distal << fr.r2, fr.p4, fr.r2.cross(fr.p4);
-    const Eigen::Vector3d tip = m.base + m.proximal * fr.p2 + m.middle * fr.p3 + distal * m.tip;
-    r.distance = std::max(r.distance, (tip - (o0 + O * c.point)).norm());
-    const Eigen::Vector3d a = distal * m.tip_normal, b = -(O * c.normal);
+    const FingertipContact tip = fingertip_contact(m, finger_frames(m, configuration.joints[j]));
+    r.distance = std::max(r.distance, (tip.point - (o0 + O * c.point)).norm());
+    const Eigen::Vector3d& a = tip.normal;
+    const Eigen::Vector3d b = -(O * c.normal);
     r.normal_angle = std::max(r.normal_angle, std::atan2(a.cross(b).norm(), a.dot(b)));
   }
   return r;

@@ -66,6 +66,13 @@ struct FingerFrames {
 };
 FingerFrames finger_frames(const FingerModel& finger, const std::array<double, 4>& phi);
 
+// The fingertip's contact point and outward normal in the palm frame, from the distal frame
+// (r2, p4, r2 x p4): q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ and (r2, p4, t4) m^.
+struct FingertipContact {
+  Eigen::Vector3d point, normal;
+};
+FingertipContact fingertip_contact(const FingerModel& finger, const FingerFrames& frames);
+
 // Residuals of a configuration: the largest fingertip-to-contact distance (metres) and the
 // largest angle between the fingertip normal and the opposed object normal (radians).
 struct GraspResidual {

@@ -33,11 +33,10 @@ struct FingerPose {
 
 FingerPose finger_pose(const FingerModel& m, const std::array<double, 4>& phi) {
   const FingerFrames frames = finger_frames(m, phi);
-  Eigen::Matrix3d distal;
-  distal << frames.r2, frames.p4, frames.r2.cross(frames.p4);
+  const FingertipContact contact = fingertip_contact(m, frames);
   FingerPose pose;
-  pose.tip = m.base + m.proximal * frames.p2 + m.middle * frames.p3 + distal * m.tip;
-  pose.normal = distal * m.tip_normal;
+  pose.tip = contact.point;
+  pose.normal = contact.normal;
   // The chain is serial: joint 1 turns everything about r1 through the base (where the
   // abduction and first flexion axes meet), the flexion joints turn the rest of the finger
   // about r2 through the base and the two distal axis points.

@@ -77,13 +77,9 @@ Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& con
   const Eigen::Vector3d origin = configuration.object_pose.topRightCorner<3, 1>();
   for (int j = 0; j < finger_count; ++j) {
     const FingerModel& m = hand.fingers[j];
-    const FingerFrames frames = finger_frames(m, configuration.joints[j]);
-    Eigen::Matrix3d distal;
-    distal << frames.r2, frames.p4, frames.r2.cross(frames.p4);
-    const Eigen::Vector3d tip =
-        m.base + m.proximal * frames.p2 + m.middle * frames.p3 + distal * m.tip;
-    grasp.contacts.push_back({m.name, rotation.transpose() * (tip - origin),
-                              -(rotation.transpose() * (distal * m.tip_normal))});
+    const FingertipContact tip = fingertip_contact(m, finger_frames(m, configuration.joints[j]));
+    grasp.contacts.push_back({m.name, rotation.transpose() * (tip.point - origin),
+                              -(rotation.transpose() * tip.normal)});
   }
   return grasp;
 }

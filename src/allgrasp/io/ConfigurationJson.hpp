@@ -1,0 +1,25 @@
+// Hand configurations written as JSON: joint angles per finger name and a 4x4 object pose, in
+// the units the JSON names (the planted configurations of ../shared/data/ma1, and the
+// solutions `allgrasp grasp` writes).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+
+namespace allgrasp {
+
+// `joints` maps finger names to four angles, `pose` is T_ho (rows); the angles are multiplied
+// by `units.radians_per_angle()` and the translation by `units.metres_per_length()`. The
+// fingers are taken in the order of the grasp's contacts.
+HandConfiguration configuration_from_json(const nlohmann::json& joints, const nlohmann::json& pose,
+                                          const Grasp& grasp, const Units& units);
+
+// The units of a JSON document's "units" object (metres and radians where absent).
+Units units_from_json(const nlohmann::json& document);
+
+// A file with "joints", "object_pose" and optional "units" (a planted configuration).
+HandConfiguration read_configuration_file(const std::string& path, const Grasp& grasp);
+
+}  // namespace allgrasp
