@@ -21,6 +21,8 @@
 #include "allgrasp/system/MinibexReader.hpp"
 #include "allgrasp/system/PolynomialSystem.hpp"
 
+#include "app/program_test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,10 +33,7 @@ struct Outcome {
   std::string out, err;
 };
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using allgrasp::test::read_text;
 
 std::string quoted(const std::string& s) {
   std::string q = "'";
@@ -42,20 +41,8 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-class Cli : public ::testing::Test {
+class Cli : public allgrasp::test::ProgramTest {
  protected:
-  void SetUp() override {
-    if (!fs::exists(ALLGRASP_BINARY)) GTEST_SKIP() << "no allgrasp binary at " << ALLGRASP_BINARY;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("allgrasp-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
-  }
-
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << text;
@@ -104,8 +91,6 @@ class Cli : public ::testing::Test {
       return failure() << "the message lacks '" << phrase << "'";
     return ::testing::AssertionSuccess();
   }
-
-  fs::path dir_;
 };
 
 // [lo, hi] of a JSON bound pair (numbers; "oo" / "-oo" for infinities).

@@ -26,6 +26,8 @@
 
 extern char** environ;
 
+#include "app/program_test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -36,30 +38,15 @@ const std::string kCyclohexane =
     std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/cyclohexane.mbx";
 const std::string kMa1 = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using allgrasp::test::read_text;
 
 struct Outcome {
   int status = -1;  // exit status; -1 when killed by a signal
   std::string err;
 };
 
-class Scale : public ::testing::Test {
+class Scale : public allgrasp::test::ProgramTest {
  protected:
-  void SetUp() override {
-    if (!fs::exists(ALLGRASP_BINARY)) GTEST_SKIP() << "no allgrasp binary at " << ALLGRASP_BINARY;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("allgrasp-scale-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
-  }
-
   // Starts `program arguments...` with stdout and stderr to files of the test folder.
   pid_t start(std::vector<std::string> arguments) {
     posix_spawn_file_actions_t files;
@@ -101,8 +88,6 @@ class Scale : public ::testing::Test {
   }
   json read_json(const std::string& name) { return json::parse(read_text(dir_ / name)); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
 };
 
 bool box_intersects(const json& a, const json& b) {
