@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/hand/PlantedGrasp.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
@@ -32,7 +32,7 @@ Outcome solve_grasp(const HandModel& hand, const PlantedGrasp& p) {
   SolverOptions options;
   options.threads = 2;
   options.time_limit = 300;
-  options.krawczyk_width = INFINITY;  // as `allgrasp grasp` does
+  options = grasp_search_options(hand, p.grasp, f, options);  // as `allgrasp grasp` does
   Outcome o;
   o.result = solve(lifted, options);
   for (const auto& s : o.result.solutions) {
@@ -52,10 +52,6 @@ Outcome solve_grasp(const HandModel& hand, const PlantedGrasp& p) {
   return o;
 }
 
-// Four- and three-finger grasps take minutes each on two cores today (the solver is not yet
-// fast enough on them, see issue #4): they run when ALLGRASP_LONG_TESTS is set.
-bool long_tests_enabled() { return std::getenv("ALLGRASP_LONG_TESTS") != nullptr; }
-
 void expect_complete_and_planted(const Outcome& o, int trial) {
   EXPECT_EQ(o.result.status, SolveStatus::kComplete) << "trial " << trial;
   EXPECT_TRUE(o.planted_found) << "trial " << trial;
@@ -65,7 +61,6 @@ void expect_complete_and_planted(const Outcome& o, int trial) {
 }
 
 TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
-  if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
   Rng rng(2024);
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
@@ -75,7 +70,6 @@ TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
 }
 
 TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
-  if (!long_tests_enabled()) GTEST_SKIP() << "minutes per grasp: set ALLGRASP_LONG_TESTS=1";
   Rng rng(77);
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
@@ -96,6 +90,26 @@ TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
         hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
+}
+
+// Roots on the boundary of a variable's natural range: an object frame parallel to the palm's
+// (o1 = (1, 0, 0): components of exactly 1) and an abduction of exactly 0 (cosine 1). Both
+// are inside the problem's domain, so both must be certified, not left as loose boxes.
+TEST(GraspSolve, ObjectParallelToThePalmAndZeroAbductionAreCertified) {
+  Rng rng(79);
+  HandModel hand = random_ma1_like_hand(rng);
+  for (auto& finger : hand.fingers)
+    finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
+  PlantedGrasp p = plant_grasp(
+      hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+  p.configuration.object_pose.topLeftCorner<3, 3>().setIdentity();
+  p.configuration.joints[0][0] = 0.0;
+  const auto couplings = p.grasp.couplings;
+  p.grasp = grasp_of_configuration(hand, p.configuration, 2);
+  p.grasp.couplings = couplings;
+  const Outcome o = solve_grasp(hand, p);
+  expect_complete_and_planted(o, 0);
+  EXPECT_GE(o.certified, 1);
 }
 
 }  // namespace

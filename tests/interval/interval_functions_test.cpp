@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -253,6 +254,38 @@ TEST(Trig, KnownRanges) {
   EXPECT_LE(tiny.lo(), 1e-300);
   EXPECT_GT(tiny.lo(), 0.99e-300);
   EXPECT_LT(tiny.hi(), 2.01e-300);
+}
+
+// acos: decreasing on [-1, 1], so the exact range is [acos(hi), acos(lo)] of the part of the
+// argument in [-1, 1]; enclosed, within a few ulps, and empty when the argument misses it.
+TEST(Trig, AcosEnclosesTheExactRange) {
+  std::mt19937_64 rng(607);
+  std::uniform_real_distribution<double> uniform(-1.2, 1.2);
+  Failures unsound, loose;
+  for (int i = 0; i < kSamples / 2; ++i) {
+    double a = uniform(rng), b = uniform(rng);
+    if (i % 7 == 0) a = b;  // points
+    if (i % 11 == 0) b = 1.0;
+    if (i % 13 == 0) a = -1.0;
+    const Interval x(std::min(a, b), std::max(a, b));
+    const Interval r = acos(x);
+    const Interval t = intersect(x, Interval(-1.0, 1.0));
+    if (t.is_empty()) {
+      unsound.check(r.is_empty(), [&] { return hex(x) + " -> " + hex(r); });
+      continue;
+    }
+    const Rounded lo = exact_acos(t.hi()), hi = exact_acos(t.lo());
+    const Rounded range{lo.down, hi.up};
+    unsound.check(encloses(r, range), [&] { return hex(x) + " -> " + hex(r); });
+    unsound.check(r.lo() >= 0 && r.hi() <= Interval::pi().hi(), [&] { return hex(r); });
+    loose.check(r.lo() >= step(range.down, -6) && r.hi() <= step(range.up, 6),
+                [&] { return hex(x) + " -> " + hex(r) + " too wide"; });
+  }
+  EXPECT_EQ(unsound.count(), 0) << "unsound " << unsound.report();
+  EXPECT_EQ(loose.count(), 0) << loose.report();
+  EXPECT_TRUE(acos(Interval(1.5, 2.0)).is_empty());
+  EXPECT_TRUE(acos(Interval(1.0)).contains(0.0));
+  EXPECT_TRUE(acos(Interval(-1.0)).contains(Interval::pi()));
 }
 
 TEST(Trig, PiEnclosures) {

@@ -150,6 +150,10 @@ inline Rounded exact_cos(double a) {
   const Real x(a);
   return directed([&](mpfr_ptr r, mpfr_rnd_t m) { mpfr_cos(r, x.get(), m); });
 }
+inline Rounded exact_acos(double a) {
+  const Real x(a);
+  return directed([&](mpfr_ptr r, mpfr_rnd_t m) { mpfr_acos(r, x.get(), m); });
+}
 inline Rounded exact_sin(double a) {
   const Real x(a);
   return directed([&](mpfr_ptr r, mpfr_rnd_t m) { mpfr_sin(r, x.get(), m); });

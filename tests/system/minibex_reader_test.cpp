@@ -388,8 +388,11 @@ TEST(MinibexReader, CosAndSinOfAVariableBecomeAnAngle) {
   EXPECT_EQ(a.cosine, 1);
   EXPECT_EQ(a.sine, 2);
   EXPECT_TRUE(same_interval(a.domain, Interval(0.0, 1.0)));
-  // Bounds of c and s: the images of [0, 1].
-  EXPECT_TRUE(same_interval(s.variable(1).domain, cos(Interval(0.0, 1.0))));
+  // Bounds of c and s: the images of [0, 1], except that cos's maximum 1 (at t = 0, inside the
+  // range) is implied by the circle and moved out by 1e-9, so that a root at t = 0 can be
+  // certified inside the domain.
+  EXPECT_EQ(s.variable(1).domain.lo(), cos(Interval(0.0, 1.0)).lo());
+  EXPECT_EQ(s.variable(1).domain.hi(), 1.0 + 1e-9);
   EXPECT_TRUE(same_interval(s.variable(2).domain, sin(Interval(0.0, 1.0))));
   EXPECT_TRUE(s.variable(1).domain.contains(Interval(std::cos(1.0), 1.0)));
   EXPECT_LT(s.variable(1).domain.lo(), std::cos(1.0) + 1e-12);
@@ -539,8 +542,8 @@ TEST(MinibexReader, FullTurnAnglesHaveNoChord) {
   ASSERT_EQ(s.angles().size(), 2u);
   for (const auto& a : s.angles()) {
     EXPECT_EQ(chord_of(s, a.cosine, a.sine), nullptr);
-    EXPECT_EQ(s.variable(a.cosine).domain, Interval(-1.0, 1.0));
-    EXPECT_EQ(s.variable(a.sine).domain, Interval(-1.0, 1.0));
+    EXPECT_EQ(s.variable(a.cosine).domain, Interval(-1.0 - 1e-9, 1.0 + 1e-9));
+    EXPECT_EQ(s.variable(a.sine).domain, Interval(-1.0 - 1e-9, 1.0 + 1e-9));
     for (int k = 0; k < 100; ++k) EXPECT_TRUE(point_allowed(s, a, k * 0.0628));
   }
   // One circle each, plus the constraint.

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
@@ -226,12 +227,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
-  // Newton reaches grasp solutions from wide boxes (measured on MA-I: solutions appear
-  // within the first hundred boxes instead of never in 1500), so try Krawczyk on every box.
-  options.krawczyk_width = INFINITY;
-  // Splitting by smear: on MA-I grasp-points (one thread, 420 s) it closed 278 boxes where
-  // splitting the widest closed 110 (163 open against 296).
-  options.split_by_smear = true;
+  options = grasp_search_options(p.hand, p.grasp, f, options);
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;

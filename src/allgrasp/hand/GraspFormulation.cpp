@@ -73,10 +73,15 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   };
   auto constant = [](const Interval& c) { return Polynomial(c); };
 
+  // Components of unit vectors: [-1, 1] is implied by the unit equations, and a component of
+  // exactly +-1 (an object frame parallel to the palm's) must not sit on the domain's
+  // boundary, where certification cannot place its root inside the domain; nor may |v| = |n^|
+  // a rounding above 1 cut a root off.
+  const Interval unit(-1.0 - 1e-9, 1.0 + 1e-9);
   // Original variables first (the solver judges solution boxes and splits on them): the object
   // frame o1, o2, its origin o0 (within the reach), and each finger's joint cosines and sines.
-  f.o1 = add_vector("o1", Interval(-1.0, 1.0), VariableRole::kOriginal);
-  f.o2 = add_vector("o2", Interval(-1.0, 1.0), VariableRole::kOriginal);
+  f.o1 = add_vector("o1", unit, VariableRole::kOriginal);
+  f.o2 = add_vector("o2", unit, VariableRole::kOriginal);
   double nearest = INFINITY;
   for (const auto& c : grasp.contacts) nearest = std::min(nearest, c.point.norm());
   // Each contact x_j = o0 + O x^_j lies within reach, so |o0| <= reach + |x^_j| for every j.
@@ -123,7 +128,7 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
 
   // Auxiliary variables, each defined by equations (the solver contracts them but neither
   // splits on them nor minimises them by LP).
-  f.o3 = add_vector("o3", Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+  f.o3 = add_vector("o3", unit, VariableRole::kAuxiliary);
   const Vector o1 = variable_vector(f.o1), o2 = variable_vector(f.o2), o3 = variable_vector(f.o3);
   const Vector o0 = variable_vector(f.origin);
   equal(dot(o1, o1), constant(Interval(1.0)));
@@ -198,7 +203,7 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
     v.normal_lever = normal_lever;
     const Vector normal = normal_offset + scaled(constant(Interval(mh.x())), r2);
     v.normal_scale = add(n + "_lambda", Interval(0.0, 2.0), VariableRole::kAuxiliary);
-    v.opposed_normal = add_vector(n + "_v", Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+    v.opposed_normal = add_vector(n + "_v", unit, VariableRole::kAuxiliary);
     const Vector opposed = variable_vector(v.opposed_normal);
     equal_vectors(opposed,
                   scaled(constant(Interval(-1.0)), frame_times(o1, o2, o3, contact.normal)));

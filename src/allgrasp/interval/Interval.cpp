@@ -236,6 +236,18 @@ Interval sin(const Interval& x) {
   return result;
 }
 
+Interval acos(const Interval& x) {
+  const Interval t = intersect(x, Interval(-1.0, 1.0));
+  if (t.is_empty()) return t;
+  // Decreasing; glibc's acos is within one ulp, widen by four as for cos and sin.
+  double lo = std::acos(t.hi()), hi = std::acos(t.lo());
+  for (int i = 0; i < 4; ++i) {
+    lo = next_down(lo);
+    hi = next_up(hi);
+  }
+  return Interval(std::max(lo, 0.0), std::min(hi, kPiHi));
+}
+
 Interval sqr_inverse(const Interval& y, const Interval& x) {
   const Interval root = sqrt(y);
   if (root.is_empty()) return Interval::empty();

@@ -105,6 +105,8 @@ Interval abs(const Interval& x);
 // Enclosures of cos and sin, from the C library's values widened by its error bound.
 Interval cos(const Interval& x);
 Interval sin(const Interval& x);
+// Enclosure of acos over x's part in [-1, 1] (empty when x misses it), within [0, pi].
+Interval acos(const Interval& x);
 
 // Backward (projection) operators used by constraint propagation: the subset of x compatible
 // with the relation, returned as an interval containing every such member of x.

@@ -348,6 +348,7 @@ class SearchWorker {
         propagation_(system),
         relaxation_(system, {options.rigorous_bounds}),
         krawczyk_(shared.krawczyk()),
+        problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
         domain_(system.form.system.domain()),
         shared_(shared),
         index_(index) {}
@@ -381,6 +382,12 @@ class SearchWorker {
       const Box before = box;
       propagation_.contract(box);
       if (box.is_empty()) return true;
+      if (problem_) {
+        problem_->contract(box);
+        if (box.is_empty()) return true;
+        system_.complete(box);
+        if (box.is_empty()) return true;
+      }
       if (options_.use_linear_relaxation) {
         relaxation_.contract(box);
         if (box.is_empty()) return true;
@@ -437,13 +444,21 @@ class SearchWorker {
     if (box.is_empty() || inside_certified(box)) return {};
     if (box.max_width(system_.original_count) < options_.sigma)
       return {Outcome::kSolution, head(box, system_.form_count), {}};
+    // The preferred variables first, all originals once those are narrower than sigma.
     int split = -1;
+    const std::size_t first = options_.split_first > 0
+                                  ? std::min(options_.split_first, system_.original_count)
+                                  : system_.original_count;
     if (options_.split_by_smear) {
-      split = krawczyk_.largest_smear(box, system_.original_count);
+      split = krawczyk_.largest_smear(box, first);
       // A variable narrower than sigma cannot be the one to split (it would never end).
       if (split >= 0 && !(box[split].width() >= options_.sigma)) split = -1;
     }
-    if (split < 0) split = static_cast<int>(box.widest(system_.original_count));
+    if (split < 0) {
+      split = static_cast<int>(box.widest(first));
+      if (!(box[split].width() >= options_.sigma))
+        split = static_cast<int>(box.widest(system_.original_count));
+    }
     auto [left, right] = box.bisect(split);
     system_.complete(left);
     system_.complete(right);
@@ -455,6 +470,7 @@ class SearchWorker {
   PropagationContractor propagation_;
   LinearRelaxationContractor relaxation_;
   const KrawczykOperator& krawczyk_;
+  std::unique_ptr<Contractor> problem_;
   Box domain_;
   SharedSearch& shared_;
   const std::size_t index_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "allgrasp/interval/Box.hpp"
+#include "allgrasp/solver/Contractor.hpp"
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 
@@ -41,6 +42,13 @@ struct SolverOptions {
   // Split the original variable with the largest relative smear (KrawczykOperator::
   // largest_smear) instead of the widest one.
   bool split_by_smear = false;
+  // Problem knowledge the equations do not convey well: one contractor per worker, made by
+  // this factory, run after propagation in every shrink pass (e.g. a hand's inverse
+  // kinematics over the object pose).
+  std::function<std::unique_ptr<Contractor>()> problem_contractor;
+  // Split among the first `split_first` original variables while one of them is at least
+  // sigma wide (0: among all), e.g. the object pose when the joints follow from it.
+  std::size_t split_first = 0;
   // Merge touching uncertified solution boxes of a square system into one (a singular root).
   bool merge_uncertified = true;
   // Called now and then with the running statistics (progress display).

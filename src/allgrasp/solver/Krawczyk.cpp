@@ -32,11 +32,12 @@ std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {
   return f;
 }
 
-std::vector<std::vector<Interval>> KrawczykOperator::jacobian(const Box& box) const {
-  std::vector<std::vector<Interval>> J(equations_.size(),
-                                       std::vector<Interval>(variables_, Interval(0.0)));
-  for (std::size_t i = 0; i < equations_.size(); ++i)
-    for (const auto& [j, d] : derivative_[i]) J[i][j] = d.evaluate(box);
+KrawczykOperator::SparseJacobian KrawczykOperator::jacobian(const Box& box) const {
+  SparseJacobian J(equations_.size());
+  for (std::size_t i = 0; i < equations_.size(); ++i) {
+    J[i].reserve(derivative_[i].size());
+    for (const auto& [j, d] : derivative_[i]) J[i].emplace_back(j, d.evaluate(box));
+  }
   return J;
 }
 
@@ -48,30 +49,33 @@ KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
   for (std::size_t j = 0; j < n; ++j)
     if (!X[j].is_bounded()) return result;
   const std::vector<double> y = X.midpoint();
-  const auto J = jacobian(X);
+  const SparseJacobian J = jacobian(X);
   const auto fy = evaluate(point_box(y));
-  Eigen::MatrixXd M(n, n);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) M(i, j) = J[i][j].mid();
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
-  if (!lu.isInvertible()) return result;
-  const Eigen::MatrixXd C = lu.inverse();
+    for (const auto& [j, d] : J[i]) M(static_cast<long>(i), j) = d.mid();
+  // Any preconditioner C keeps K(X) = y - C f(y) + (I - C J(X)) (X - y) valid; partial
+  // pivoting finds a good one at a fraction of full pivoting's cost (and J is sparse, so the
+  // product C J costs n times J's nonzeros, not n^3).
+  const Eigen::MatrixXd C = Eigen::PartialPivLU<Eigen::MatrixXd>(M).inverse();
   if (!C.allFinite()) return result;
-  std::vector<Interval> d(n);
+  std::vector<Interval> d(n), entry(n);
   for (std::size_t j = 0; j < n; ++j) d[j] = X[j] - Interval(y[j]);
   bool inside = true;
   for (std::size_t i = 0; i < n; ++i) {
     Interval k(y[i]);
     for (std::size_t l = 0; l < n; ++l)
       if (C(i, l) != 0) k -= Interval(C(i, l)) * fy[l];
-    for (std::size_t j = 0; j < n; ++j) {
-      // (I - C J)_ij
-      Interval entry(i == j ? 1.0 : 0.0);
-      for (std::size_t l = 0; l < n; ++l)
-        if (C(i, l) != 0 && !(J[l][j].is_point() && J[l][j].lo() == 0))
-          entry -= Interval(C(i, l)) * J[l][j];
-      k += entry * d[j];
+    // Row i of I - C J(X).
+    std::fill(entry.begin(), entry.end(), Interval(0.0));
+    entry[i] = Interval(1.0);
+    for (std::size_t l = 0; l < n; ++l) {
+      const double c = C(i, l);
+      if (c == 0) continue;
+      for (const auto& [j, jl] : J[l])
+        if (!(jl.is_point() && jl.lo() == 0)) entry[j] -= Interval(c) * jl;
     }
+    for (std::size_t j = 0; j < n; ++j) k += entry[j] * d[j];
     if (!X[i].interior_contains(k)) inside = false;
     result.image[i] = intersect(X[i], k);
     if (result.image[i].is_empty()) {
@@ -92,15 +96,15 @@ std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> 
   for (int it = 0; it < iterations; ++it) {
     const Box p = point_box(x);
     const auto f = evaluate(p);
-    const auto J = jacobian(p);
-    Eigen::MatrixXd M(n, n);
+    const SparseJacobian J = jacobian(p);
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
     Eigen::VectorXd r(n);
     for (std::size_t i = 0; i < n; ++i) {
       r(i) = f[i].mid();
-      for (std::size_t j = 0; j < n; ++j) M(i, j) = J[i][j].mid();
+      for (const auto& [j, d] : J[i]) M(static_cast<long>(i), j) = d.mid();
     }
     if (!r.allFinite() || !M.allFinite()) return std::nullopt;
-    const Eigen::VectorXd step = M.fullPivLu().solve(r);
+    const Eigen::VectorXd step = M.partialPivLu().solve(r);
     if (!step.allFinite()) return std::nullopt;
     for (std::size_t j = 0; j < n; ++j) x[j] -= step(j);
     const double size = step.lpNorm<Eigen::Infinity>();

@@ -52,7 +52,9 @@ class KrawczykOperator {
   // Applies K to an enclosure of the root until it stops shrinking.
   Box tighten(Box enclosure) const;
   std::vector<Interval> evaluate(const Box& box) const;
-  std::vector<std::vector<Interval>> jacobian(const Box& box) const;
+  // Row i: (variable, enclosure of d f_i / d x_variable over the box) for its variables.
+  using SparseJacobian = std::vector<std::vector<std::pair<int, Interval>>>;
+  SparseJacobian jacobian(const Box& box) const;
 
   std::size_t variables_ = 0;
   bool applies_ = false;

@@ -14,13 +14,25 @@ namespace {
 // derivation (the arc's lowest point lies at an end) needs the gap to dominate rounding.
 constexpr double kFullTurnMargin = 1e-6;
 
+// A bound of +-1 on a cosine or sine is implied by c^2 + s^2 = 1; as a domain bound it would
+// put a root there (an angle of 0 or pi/2 inside the limits) on the domain's boundary, where
+// no enclosure of it lies inside the domain and certification must fail. Moved out a little.
+constexpr double kImpliedMargin = 1e-9;
+Interval loosen_unit_bounds(const Interval& x) {
+  if (x.is_empty()) return x;
+  return Interval(x.lo() <= -1.0 ? -1.0 - kImpliedMargin : x.lo(),
+                  x.hi() >= 1.0 ? 1.0 + kImpliedMargin : x.hi());
+}
+
 }  // namespace
 
 void add_arc_limits(PolynomialSystem& system, int cosine, int sine, const Interval& domain,
                     int line) {
   auto& vars = system.variables();
-  vars[cosine].domain = intersect(vars[cosine].domain, cos(domain));
-  vars[sine].domain = intersect(vars[sine].domain, sin(domain));
+  vars[cosine].domain =
+      intersect(loosen_unit_bounds(vars[cosine].domain), loosen_unit_bounds(cos(domain)));
+  vars[sine].domain =
+      intersect(loosen_unit_bounds(vars[sine].domain), loosen_unit_bounds(sin(domain)));
   const double turn_gap = (Interval::two_pi() - Interval(domain.width())).lo();
   if (!domain.is_bounded() || turn_gap < kFullTurnMargin) return;
   // Normal n along the bisector; on the arc n.(c, s) = |n| cos(t - mid) is smallest at an end.

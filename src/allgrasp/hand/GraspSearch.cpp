@@ -1,0 +1,24 @@
+#include "allgrasp/hand/GraspSearch.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "allgrasp/hand/FingerInverseKinematics.hpp"
+
+namespace allgrasp {
+
+SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
+                                   const GraspFormulation& formulation, SolverOptions options) {
+  const auto prototype = std::make_shared<const FingerInverseKinematics>(hand, grasp, formulation);
+  options.problem_contractor = [prototype]() -> std::unique_ptr<Contractor> {
+    return std::make_unique<FingerInverseKinematics>(*prototype);
+  };
+  // o1, o2 and o0 are the formulation's first nine variables.
+  options.split_first = 9;
+  // Newton reaches grasp solutions from wide boxes: try Krawczyk on every box.
+  options.krawczyk_width = INFINITY;
+  options.split_by_smear = true;
+  return options;
+}
+
+}  // namespace allgrasp
