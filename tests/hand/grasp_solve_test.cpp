@@ -92,6 +92,21 @@ TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
   }
 }
 
+// Contacts spread four times wider than the planted ones: no configuration of the hand spans
+// them. Not an error: a complete, empty answer, and a quick one.
+TEST(GraspSolve, UnreachableGraspIsCompleteAndEmpty) {
+  Rng rng(80);
+  for (int trial = 0; trial < 2; ++trial) {
+    const HandModel hand = random_ma1_like_hand(rng);
+    PlantedGrasp p = plant_grasp(hand, rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
+    for (auto& c : p.grasp.contacts) c.point *= 4.0;
+    const Outcome o = solve_grasp(hand, p);
+    EXPECT_EQ(o.result.status, SolveStatus::kComplete) << "trial " << trial;
+    EXPECT_TRUE(o.result.solutions.empty()) << "trial " << trial;
+    EXPECT_LT(o.result.statistics.seconds, 30) << "trial " << trial;
+  }
+}
+
 // Roots on the boundary of a variable's natural range: an object frame parallel to the palm's
 // (o1 = (1, 0, 0): components of exactly 1) and an abduction of exactly 0 (cosine 1). Both
 // are inside the problem's domain, so both must be certified, not left as loose boxes.
