@@ -14,10 +14,15 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
     return std::make_unique<FingerInverseKinematics>(*prototype);
   };
   // o1, o2 and o0 are the formulation's first nine variables.
+  // (Measured on MA-I grasp-points: the same count of boxes as splitting among all originals,
+  // 361 against 359; kept because the joints follow from the pose, so its width is what the
+  // contractor needs reduced.)
   options.split_first = 9;
   // Newton reaches grasp solutions from wide boxes: try Krawczyk on every box.
   options.krawczyk_width = INFINITY;
   options.split_by_smear = true;
+  // MA-I grasp-points, one thread: 299 s against 376 s from the slack basis.
+  options.warm_start_relaxation = true;
   return options;
 }
 

@@ -346,7 +346,7 @@ class SearchWorker {
       : system_(system),
         options_(options),
         propagation_(system),
-        relaxation_(system, {options.rigorous_bounds}),
+        relaxation_(system, {options.rigorous_bounds, options.warm_start_relaxation}),
         krawczyk_(shared.krawczyk()),
         problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
         domain_(system.form.system.domain()),

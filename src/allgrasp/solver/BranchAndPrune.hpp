@@ -33,6 +33,8 @@ struct SolverOptions {
   std::function<void(const struct SearchState&)> checkpoint;
   double checkpoint_interval = 5;
   bool use_linear_relaxation = true;
+  // LinearRelaxationContractor::Options::warm_start (grasps set it).
+  bool warm_start_relaxation = false;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
   // Relative width of a box below which Krawczyk contraction, Newton and certification are

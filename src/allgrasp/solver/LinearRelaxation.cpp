@@ -120,6 +120,21 @@ void LinearRelaxationContractor::contract(Box& box) {
   }
   lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(),
                    row_hi.data());
+  // The relaxation of the next box (or pass) has the same columns and nearly always the same
+  // rows: start from the last basis instead of the slack one. Only the LP's speed depends on
+  // it; bounds come from SafeBound and infeasibility from a checked Farkas ray as always.
+  if (options_.warm_start && basis_rows_ == m && basis_.size() == static_cast<std::size_t>(n + m))
+    lp_->copyinStatus(basis_.data());
+  struct SaveBasis {
+    LinearRelaxationContractor& self;
+    int n, m;
+    ~SaveBasis() {
+      if (!self.lp_->statusExists()) return;
+      const unsigned char* status = self.lp_->statusArray();
+      self.basis_.assign(status, status + n + m);
+      self.basis_rows_ = m;
+    }
+  } save_basis{*this, n, m};
 
   std::vector<double> dense(n, 0.0);
   const int count = static_cast<int>(system_.original_count);

@@ -30,6 +30,10 @@ class LinearRelaxationContractor : public Contractor {
   struct Options {
     // Tests only: take CLP's optimum as the bound, as a naive solver would. Unsound.
     bool rigorous = true;
+    // Start each relaxation's first LP from the basis the previous one ended in (same columns,
+    // nearly always the same rows). Measured (one thread, side by side): MA-I grasp-points 299
+    // against 376 s; Bellido 4.2 / 4.6 s, Kin1 0.65 / 0.76 s, but Pramanik 81 / 62 s.
+    bool warm_start = false;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
@@ -52,6 +56,9 @@ class LinearRelaxationContractor : public Contractor {
   Options options_;
   std::unique_ptr<ClpSimplex> lp_;  // one LP per contractor (per worker), warm-started
   LinearRelaxationStatistics statistics_;
+  // The basis the last LP ended in, to start the next relaxation from.
+  std::vector<unsigned char> basis_;
+  int basis_rows_ = -1;
 };
 
 }  // namespace allgrasp
