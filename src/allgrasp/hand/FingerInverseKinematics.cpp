@@ -109,11 +109,20 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
   // Every well-conditioned triple of columns gives a valid enclosure of O; the best few are
   // intersected.
   std::vector<Column> columns;
-  for (std::size_t j = 1; j < f.fingers.size(); ++j)
-    columns.push_back({(grasp.contacts[j].point - grasp.contacts[0].point) / f.length_scale,
-                       static_cast<int>(j), false});
-  for (std::size_t j = 0; j < f.fingers.size(); ++j)
-    columns.push_back({f.object_normals[j], static_cast<int>(j), true});
+  for (std::size_t j = 1; j < f.fingers.size(); ++j) {
+    Column c{(grasp.contacts[j].point - grasp.contacts[0].point) / f.length_scale,
+             {},
+             static_cast<int>(j),
+             false};
+    for (int k = 0; k < 3; ++k)
+      c.exact[k] = fingers_[j].contact_point[k] - fingers_[0].contact_point[k];
+    columns.push_back(c);
+  }
+  for (std::size_t j = 0; j < f.fingers.size(); ++j) {
+    const Eigen::Vector3d& n = f.object_normals[j];
+    columns.push_back(
+        {n, {Interval(n.x()), Interval(n.y()), Interval(n.z())}, static_cast<int>(j), true});
+  }
   std::vector<std::pair<double, PoseSolve>> candidates;
   for (std::size_t a = 0; a < columns.size(); ++a)
     for (std::size_t b = a + 1; b < columns.size(); ++b)
@@ -127,7 +136,7 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
         for (int r = 0; r < 3; ++r)
           for (int q = 0; q < 3; ++q) {
             Interval x(r == q ? 1.0 : 0.0);
-            for (int k = 0; k < 3; ++k) x -= Interval(A(r, k)) * Interval(p.inverse(k, q));
+            for (int k = 0; k < 3; ++k) x -= p.columns[k].exact[r] * Interval(p.inverse(k, q));
             p.residual[r][q] = x;
           }
         candidates.emplace_back(condition, p);
@@ -150,8 +159,8 @@ bool FingerInverseKinematics::contract_pose(Box& box) const {
         B[q][k] = c.normal ? -box[v.opposed_normal[k]]
                            : box[v.fingertip[k]] - box[fingers_[0].variables.fingertip[k]];
     }
-    // O = B A^-1 exactly, and A^-1 = inverse + A^-1 (I - A inverse), so
-    // O = B inverse + O (I - A inverse): enclosed with the box's own O in the last term.
+    // O A = B gives O = O A R + O (I - A R) = B R + O (I - A R) for any R (R ~ A^-1, so the
+    // last term is tiny): enclosed with the box's own O there and A's exact columns.
     for (int r = 0; r < 3; ++r)
       for (int q = 0; q < 3; ++q) {
         Interval x(0.0);
@@ -288,7 +297,7 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
     const Interval a4 = cos(theta), b4 = sin(theta);
     // The fingertip point lies in the flexion plane through the base: the r2 coordinate of
     // P - q1 is the tip's offset t_x along r2.
-    if (!(d[0] * c1 - d[1] * s1).contains(f.tip[0])) continue;
+    if (!(d[0] * c1 - d[1] * s1).intersects(f.tip[0])) continue;
     const Interval W = intersect(d[0] * s1 + d[1] * c1, box[v.position_lever]);
     if (W.is_empty()) continue;
     // The wrist-to-middle-joint vector (u, w) = l2 (c2, s2) + l3 (a3, b3).

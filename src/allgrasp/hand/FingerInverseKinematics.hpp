@@ -67,7 +67,8 @@ class FingerInverseKinematics : public Contractor {
   // A column of O A = B: the object-frame vector A and what it maps to (a fingertip difference
   // or an opposed normal, by contact index).
   struct Column {
-    Eigen::Vector3d object;
+    Eigen::Vector3d object;         // rounded, to choose triples and invert
+    std::array<Interval, 3> exact;  // encloses the vector of the equations
     int contact = 0;
     bool normal = false;
   };
