@@ -20,20 +20,6 @@ Vector scaled_vector(const Eigen::Vector3d& v, const Interval& scale) {
   return {Interval(v.x()) * scale, Interval(v.y()) * scale, Interval(v.z()) * scale};
 }
 
-// The representatives angle + 2k pi that lie in `domain`, as one interval (their hull);
-// empty when there are none.
-Interval wrap_into(const Interval& angle, const Interval& domain) {
-  if (angle.is_empty() || domain.is_empty()) return Interval::empty();
-  if (!angle.is_bounded() || angle.width() >= 6.28 || domain.width() > 8 * M_PI) return domain;
-  const double turn = 2 * M_PI;
-  const double first = std::floor((domain.lo() - angle.hi()) / turn) - 1;
-  const double last = std::ceil((domain.hi() - angle.lo()) / turn) + 1;
-  Interval result = Interval::empty();
-  for (double k = first; k <= last; ++k)
-    result = hull(result, intersect(angle + Interval(k) * Interval::two_pi(), domain));
-  return result;
-}
-
 // atan2(s, c) over the box, on the branch of its centre; the whole line when the box holds
 // the origin.
 Interval direction(const Interval& c, const Interval& s) {
@@ -66,7 +52,7 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
       finger.limits[i] = m.limits[i];
       for (int k = 0; k < 4; ++k)
         if (k != i && v.cosine[k] == v.cosine[i])
-          finger.limits[i] = intersect(finger.limits[i], wrap_into(m.limits[k], m.limits[i]));
+          finger.limits[i] = intersect(finger.limits[i], angle_in_domain(m.limits[k], m.limits[i]));
     }
     finger.flexion_range = finger.limits[1] + finger.limits[2] + finger.limits[3];
     // The axes are constants of the formulation, orthonormal only to within rounding: with
@@ -245,12 +231,12 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
   // What the box allows already: each joint's angle, and theta.
   std::array<Interval, 4> prior;
   for (int i = 0; i < 4; ++i) {
-    prior[i] =
-        wrap_into(angle_enclosure(box[v.cosine[i]], box[v.sine[i]], f.limits[i]), f.limits[i]);
+    prior[i] = angle_in_domain(angle_enclosure(box[v.cosine[i]], box[v.sine[i]], f.limits[i]),
+                               f.limits[i]);
     if (prior[i].is_empty()) return false;
   }
   Interval theta_prior = intersect(
-      wrap_into(
+      angle_in_domain(
           angle_enclosure(box[v.absolute_cosine[1]], box[v.absolute_sine[1]], f.flexion_range),
           f.flexion_range),
       prior[1] + prior[2] + prior[3]);
@@ -268,7 +254,7 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
     if (half.is_empty()) return false;
     for (double sign : {1.0, -1.0}) {
       const Interval phi =
-          intersect(wrap_into(Interval(sign) * half - beta, f.limits[0]), prior[0]);
+          intersect(angle_in_domain(Interval(sign) * half - beta, f.limits[0]), prior[0]);
       if (!phi.is_empty()) abductions.push_back(phi);
     }
   }
@@ -291,7 +277,7 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
     Interval theta = theta_prior;
     if (normal_offset.is_bounded()) {
       const Interval turned = angle_enclosure(A, K, f.flexion_range + normal_offset);
-      theta = intersect(wrap_into(turned - normal_offset, f.flexion_range), theta_prior);
+      theta = intersect(angle_in_domain(turned - normal_offset, f.flexion_range), theta_prior);
     }
     if (theta.is_empty()) continue;
     const Interval a4 = cos(theta), b4 = sin(theta);
@@ -309,12 +295,12 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
     for (double sign : {1.0, -1.0}) {
       std::array<Interval, 4> phi = prior;
       phi[0] = phi1;
-      phi[2] = intersect(wrap_into(Interval(sign) * elbow, f.limits[2]), prior[2]);
+      phi[2] = intersect(angle_in_domain(Interval(sign) * elbow, f.limits[2]), prior[2]);
       if (phi[2].is_empty()) continue;
       // phi_2 = atan2(w, u) - atan2(l3 s3, l2 + l3 c3).
       const Interval bend = direction(l2 + l3 * cos(phi[2]), l3 * sin(phi[2]));
       if (heading.is_bounded() && bend.is_bounded())
-        phi[1] = intersect(wrap_into(heading - bend, f.limits[1]), prior[1]);
+        phi[1] = intersect(angle_in_domain(heading - bend, f.limits[1]), prior[1]);
       Interval t = theta;
       // theta = phi_2 + phi_3 + phi_4 holds for the angles themselves (each in its range), and
       // coupled joints are equal up to turns: two sweeps bring each into line with the rest.
@@ -327,7 +313,7 @@ bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
         for (int i = 0; i < 4; ++i)
           for (int k = 0; k < 4; ++k)
             if (k != i && v.cosine[k] == v.cosine[i])
-              phi[i] = intersect(phi[i], wrap_into(phi[k], f.limits[i]));
+              phi[i] = intersect(phi[i], angle_in_domain(phi[k], f.limits[i]));
         for (const auto& x : phi) empty = empty || x.is_empty();
         empty = empty || t.is_empty();
       }

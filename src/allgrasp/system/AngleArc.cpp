@@ -65,6 +65,24 @@ AngleVariable add_angle(PolynomialSystem& system, const std::string& name, const
   return angle;
 }
 
+Interval angle_in_domain(const Interval& angle, const Interval& domain) {
+  if (angle.is_empty() || domain.is_empty()) return Interval::empty();
+  if (!angle.is_bounded() || !domain.is_bounded() || angle.width() >= Interval::two_pi().lo())
+    return domain;
+  if (domain.width() > 1e6) return domain;  // many turns: k below stays exact and small
+  // Every branch between the first and the last that meet the domain meets it too.
+  const double turn = 2 * M_PI;
+  auto branch = [&](double k) {
+    return intersect(angle + Interval(k) * Interval::two_pi(), domain);
+  };
+  double first = std::floor((domain.lo() - angle.hi()) / turn) - 1;
+  double last = std::ceil((domain.hi() - angle.lo()) / turn) + 1;
+  while (first <= last && branch(first).is_empty()) ++first;
+  while (last >= first && branch(last).is_empty()) --last;
+  if (first > last) return Interval::empty();
+  return hull(branch(first), branch(last));
+}
+
 Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Interval& domain) {
   if (cosine.is_empty() || sine.is_empty()) return Interval::empty();
   if (cosine.contains(0.0) && sine.contains(0.0)) return domain;
@@ -86,20 +104,10 @@ Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Int
   // extreme angle over a box missing the origin is always at a corner; widen for rounding.
   Interval angle(lo - 4e-16 * (1 + std::fabs(lo)), hi + 4e-16 * (1 + std::fabs(hi)));
   if (!domain.is_bounded()) return angle;
-  // Where the box's angles meet the domain in several branches (the box straddles the
-  // domain's ends, e.g. near 0 for a domain [0, 2 pi]), every branch holds true angles: return
-  // the hull of the first and last branch that meet the domain.
-  if (domain.width() > 1e6) return domain;  // many turns: k below stays exact and small
-  const double turn = 2 * pi;
-  auto branch = [&](double k) {
-    return intersect(angle + Interval(k) * Interval::two_pi(), domain);
-  };
-  double first = std::floor((domain.lo() - angle.hi()) / turn) - 1;
-  double last = std::ceil((domain.hi() - angle.lo()) / turn) + 1;
-  while (first <= last && branch(first).is_empty()) ++first;
-  while (last >= first && branch(last).is_empty()) --last;
-  if (first <= last) return hull(branch(first), branch(last));
+  const Interval branches = angle_in_domain(angle, domain);
+  if (!branches.is_empty()) return branches;
   // No branch meets the domain: the nearest one.
+  const double turn = 2 * M_PI;
   const double k = std::round((domain.mid() - angle.mid()) / turn);
   return angle + Interval(k) * Interval::two_pi();
 }

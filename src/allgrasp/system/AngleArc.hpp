@@ -22,6 +22,10 @@ void add_arc_limits(PolynomialSystem& system, int cosine, int sine, const Interv
 AngleVariable add_angle(PolynomialSystem& system, const std::string& name, const Interval& domain,
                         const std::string& cosine_name, const std::string& sine_name, int line = 0);
 
+// The representatives angle + 2k pi that lie in `domain`, as one interval (their hull); empty
+// when none does (the domain itself when it spans a million radians or more).
+Interval angle_in_domain(const Interval& angle, const Interval& domain);
+
 // An enclosure of { atan2(s, c) + 2k pi : (c, s) in the box } placed in the branch that meets
 // `domain` (the angle's range). The whole domain when the box holds the origin.
 Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Interval& domain);
