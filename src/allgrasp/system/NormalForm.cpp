@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "allgrasp/system/DomainBounds.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
@@ -68,8 +69,15 @@ class Reducer {
 
 NormalForm to_normal_form(const PolynomialSystem& system, const NormalFormOptions& options) {
   NormalForm form;
-  // Variables and angles carry over; constraints are rewritten.
-  for (const auto& v : system.variables()) form.system.add_variable(v);
+  // Variables and angles carry over (a variable given no domain with the bounds its
+  // constraints imply, before the auxiliary domains are computed from them); constraints are
+  // rewritten.
+  const std::vector<Interval> domains = domains_bounded_by_constraints(system);
+  for (std::size_t i = 0; i < system.size(); ++i) {
+    Variable v = system.variable(static_cast<int>(i));
+    v.domain = domains[i];
+    form.system.add_variable(v);
+  }
   for (const auto& a : system.angles()) form.system.add_angle(a);
   Reducer reducer(form.system, form.auxiliaries, options.max_auxiliaries);
   for (const auto& c : system.constraints()) {
