@@ -23,6 +23,11 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   options.split_by_smear = true;
   // MA-I grasp-points, one thread: 299 s against 376 s from the slack basis.
   options.warm_start_relaxation = true;
+  // After a box's first LP pass, only the LPs that narrowed their bound by 1% of its width
+  // last time. MA-I grasp-points, one thread, two runs side by side each: 0.005 260 s (575
+  // boxes, 55 635 LPs), 0.02 255 s (723, 62 532), 0.05 340 s (903, 72 975), all LPs 359 s
+  // (359 boxes, 82 190 LPs).
+  options.relaxation_productive_fraction = 0.01;
   return options;
 }
 

@@ -346,7 +346,8 @@ class SearchWorker {
       : system_(system),
         options_(options),
         propagation_(system),
-        relaxation_(system, {options.rigorous_bounds, options.warm_start_relaxation}),
+        relaxation_(system, {options.rigorous_bounds, options.warm_start_relaxation,
+                             options.relaxation_productive_fraction}),
         krawczyk_(shared.krawczyk()),
         problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
         domain_(system.form.system.domain()),
@@ -377,6 +378,7 @@ class SearchWorker {
 
   // False when the search is stopping and the box was given up half-way.
   bool shrink(Box& box) {
+    relaxation_.start_box();
     for (int pass = 0; pass < 50 && !box.is_empty(); ++pass) {
       if (shared_.abandoning()) return false;
       const Box before = box;

@@ -35,6 +35,11 @@ struct SolverOptions {
   bool use_linear_relaxation = true;
   // LinearRelaxationContractor::Options::warm_start (grasps set it).
   bool warm_start_relaxation = false;
+  // LinearRelaxationContractor::Options::productive_fraction (grasps set it). One thread,
+  // all LPs against 0.01: Kin1.bch 2.05 / 1.19 s, kin1-6r.mbx 1.13 / 0.54 s, Bellido 5.0 /
+  // 4.7 s, Pramanik 27 / 23 s, but Dietmaier complete in 107 s against not complete in 200 s
+  // (twice the boxes: the LPs skipped are the ones that would have closed them). So 0 here.
+  double relaxation_productive_fraction = 0;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
   // Relative width of a box below which Krawczyk contraction, Newton and certification are

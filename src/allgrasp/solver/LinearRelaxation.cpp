@@ -120,6 +120,11 @@ void LinearRelaxationContractor::contract(Box& box) {
   }
   lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(),
                    row_hi.data());
+  // An LP from a warm basis takes some 80 pivots here (MA-I grasp: 629 rows, 231 columns), but
+  // a degenerate one was seen to run for minutes (CLP's default limit is 2^31 pivots), which
+  // also kept the search from stopping at its time limit. An LP cut short gives no bound, which
+  // is always safe.
+  lp_->setMaximumIterations(10 * (n + m) + 1000);
   // The relaxation of the next box (or pass) has the same columns and nearly always the same
   // rows: start from the last basis instead of the slack one. Only the LP's speed depends on
   // it; bounds come from SafeBound and infeasibility from a checked Farkas ray as always.
@@ -150,10 +155,18 @@ void LinearRelaxationContractor::contract(Box& box) {
       if (x[j] >= box[j].hi() - tolerance) at_upper[j] = 1;
     }
   };
+  const bool choosy = options_.productive_fraction > 0;
+  if (choosy && productive_.size() != static_cast<std::size_t>(2 * count))
+    productive_.assign(static_cast<std::size_t>(2 * count), 1);
   for (int k = 0; k < count; ++k) {
     for (int direction : {1, -1}) {
       if (box[k].width() == 0) break;  // a point cannot shrink
-      if (direction > 0 ? at_lower[k] : at_upper[k]) continue;
+      const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
+      if (choosy && !productive_[slot]) continue;
+      if (direction > 0 ? at_lower[k] : at_upper[k]) {
+        if (choosy) productive_[slot] = 0;
+        continue;
+      }
       if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
       lp_->setObjectiveCoefficient(k, direction);
       previous = k;
@@ -183,7 +196,10 @@ void LinearRelaxationContractor::contract(Box& box) {
         ++statistics_.infeasible_uncertified;
         return;  // no safe information from this LP
       }
-      if (!lp_->isProvenOptimal()) continue;
+      if (!lp_->isProvenOptimal()) {  // cut short (iteration limit) or numerically lost
+        ++statistics_.bounds_dropped;
+        continue;
+      }
       mark_bounds();
       double bound;
       if (options_.rigorous) {
@@ -201,7 +217,10 @@ void LinearRelaxationContractor::contract(Box& box) {
       // direction * x_k >= bound
       const Interval narrowed =
           direction > 0 ? Interval(bound, box[k].hi()) : Interval(box[k].lo(), -bound);
+      const double before = box[k].width();
       box[k] = intersect(box[k], narrowed);
+      if (choosy)
+        productive_[slot] = !(box[k].width() > (1 - options_.productive_fraction) * before);
       if (box[k].is_empty()) return;
     }
   }

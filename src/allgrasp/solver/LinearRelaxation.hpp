@@ -22,7 +22,7 @@ struct LinearRelaxationStatistics {
   long lp_solved = 0;
   long infeasible_certified = 0;
   long infeasible_uncertified = 0;  // CLP said infeasible but no certificate: box kept
-  long bounds_dropped = 0;          // an optimum whose safe bound was unusable
+  long bounds_dropped = 0;          // an LP cut short, or an optimum whose safe bound was unusable
 };
 
 class LinearRelaxationContractor : public Contractor {
@@ -34,6 +34,9 @@ class LinearRelaxationContractor : public Contractor {
     // nearly always the same rows). Measured (one thread, side by side): MA-I grasp-points 299
     // against 376 s; Bellido 4.2 / 4.6 s, Kin1 0.65 / 0.76 s, but Pramanik 81 / 62 s.
     bool warm_start = false;
+    // After a box's first relaxation, solve only the LPs (variable and direction) that
+    // narrowed their bound by at least this fraction of its width the last time (0: all).
+    double productive_fraction = 0;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
@@ -43,6 +46,8 @@ class LinearRelaxationContractor : public Contractor {
   LinearRelaxationContractor& operator=(const LinearRelaxationContractor&) = delete;
 
   void contract(Box& box) override;
+  // The next contract() is on a new box (not a further pass on the last one): every LP again.
+  void start_box() { productive_.clear(); }
   const LinearRelaxationStatistics& statistics() const { return statistics_; }
 
   // The rows of the relaxation over a box: the system's rows and the cuts (exposed for tests).
@@ -59,6 +64,9 @@ class LinearRelaxationContractor : public Contractor {
   // The basis the last LP ended in, to start the next relaxation from.
   std::vector<unsigned char> basis_;
   int basis_rows_ = -1;
+  // Per original variable and direction (2 k, 2 k + 1 for min, max): did its last LP on this
+  // box narrow the bound enough (Options::productive_fraction)? Empty: a new box.
+  std::vector<char> productive_;
 };
 
 }  // namespace allgrasp
