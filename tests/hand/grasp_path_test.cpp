@@ -150,6 +150,36 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
   // The continuation stopped where the curve leaves the joint limits: an end is at a limit.
   const auto& points = component["path"];
   EXPECT_TRUE(!points.front().at("at_limit").empty() || !points.back().at("at_limit").empty());
+  // The extent: every path point's joints and the plant's lie within each joint's range over
+  // the component, and the ranges within the limits (the file's units: degrees, mm).
+  const auto& extent = component.at("extent");
+  const double degree = grasp.units.radians_per_angle(), mm = grasp.units.metres_per_length();
+  for (std::size_t i = 0; i < f.fingers.size(); ++i) {
+    const FingerModel& m = hand.fingers[f.fingers[i].finger];
+    const auto& ranges = extent.at("joints").at(m.name);
+    ASSERT_EQ(ranges.size(), 4u);
+    for (int q = 0; q < 4; ++q) {
+      const double lo = ranges[q][0].get<double>(), hi = ranges[q][1].get<double>();
+      EXPECT_GE(lo, m.limits[q].lo() / degree - 1e-6) << m.name << " joint " << q + 1;
+      EXPECT_LE(hi, m.limits[q].hi() / degree + 1e-6) << m.name << " joint " << q + 1;
+      EXPECT_LT(lo, hi) << m.name << " joint " << q + 1 << ": a curve moves every joint here";
+      for (const auto& point : points) {
+        const double phi = point.at("joints").at(m.name)[q].get<double>();
+        // Path points past the cover's ends (by less than a box width) are the path's
+        // known overshoot at its ends (see at_limit in GraspJson.hpp).
+        const double overshoot = 2 * sigma / degree;
+        EXPECT_TRUE(phi >= lo - overshoot && phi <= hi + overshoot)
+            << m.name << " joint " << q + 1 << " " << phi << " [" << lo << ", " << hi << "]";
+      }
+      const double planted = plant.joints[i][q] / degree;
+      EXPECT_TRUE(planted >= lo - 1e-6 && planted <= hi + 1e-6) << m.name << " joint " << q + 1;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double o = plant.object_pose(k, 3) / mm;
+    EXPECT_GE(o, extent.at("object_origin")[k][0].get<double>() - 1e-6);
+    EXPECT_LE(o, extent.at("object_origin")[k][1].get<double>() + 1e-6);
+  }
   EXPECT_EQ(j.at("hand").at("fingers").size(), hand.fingers.size());
   EXPECT_EQ(j.at("contacts").size(), grasp.contacts.size());
   for (const auto& s : j["solutions"]) EXPECT_EQ(s.at("component"), 0);

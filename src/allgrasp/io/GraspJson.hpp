@@ -16,8 +16,10 @@ namespace allgrasp {
 // "normal_angle"}}], "components", "stats"}, and what a viewer needs to draw it: "hand" (the
 // fingers' geometry and limits) and "contacts" (object frame), in the file's units.
 //
-// With an analysis, "components" lists each component's "kind", "boxes", "local_dimension" and
-// "matches_dimension" (local dimension = expected); a traced curve adds "path": [{"joints",
+// With an analysis, "components" lists each component's "kind", "boxes", "local_dimension",
+// "matches_dimension" (local dimension = expected) and "extent": {"joints": {finger: [[lo, hi]
+// per joint]}, "object_origin": [[lo, hi] per axis]} over its boxes, in the grasp file's units
+// (joints within their limits); a traced curve adds "path": [{"joints",
 // "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}]}],
 // "closed", "branch_points" (indices into the path), "sections" (the solution boxes in path
 // order, one list per cross-section of the cover), "length" and "largest_residual". A joint
