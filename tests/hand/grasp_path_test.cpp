@@ -165,11 +165,15 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
       EXPECT_LT(lo, hi) << m.name << " joint " << q + 1 << ": a curve moves every joint here";
       for (const auto& point : points) {
         const double phi = point.at("joints").at(m.name)[q].get<double>();
-        // Path points past the cover's ends (by less than a box width) are the path's
-        // known overshoot at its ends (see at_limit in GraspJson.hpp).
-        const double overshoot = 2 * sigma / degree;
-        EXPECT_TRUE(phi >= lo - overshoot && phi <= hi + overshoot)
+        // Within the limits (a path ends where it meets one, not past it), and within the
+        // cover's range up to the continuation's step (this cover stops at the continuation's
+        // last point, up to a step short of the limit the path's end now reaches).
+        const double step = sigma / 5 / degree;
+        EXPECT_TRUE(phi >= lo - step && phi <= hi + step)
             << m.name << " joint " << q + 1 << " " << phi << " [" << lo << ", " << hi << "]";
+        EXPECT_TRUE(phi >= m.limits[q].lo() / degree - 1e-6 &&
+                    phi <= m.limits[q].hi() / degree + 1e-6)
+            << m.name << " joint " << q + 1 << " " << phi;
       }
       const double planted = plant.joints[i][q] / degree;
       EXPECT_TRUE(planted >= lo - 1e-6 && planted <= hi + 1e-6) << m.name << " joint " << q + 1;

@@ -10,9 +10,13 @@
 
 namespace allgrasp {
 
-EquationProjector::EquationProjector(const PolynomialSystem& system) : variables_(system.size()) {
+EquationProjector::EquationProjector(const PolynomialSystem& system)
+    : domain_(system.domain()), variables_(system.size()) {
   for (const auto& c : system.constraints())
-    if (c.relation == Relation::kEqual) equations_.push_back(c.polynomial);
+    if (c.relation == Relation::kEqual)
+      equations_.push_back(c.polynomial);
+    else
+      inequalities_.push_back(c);
   derivatives_.resize(equations_.size());
   for (std::size_t i = 0; i < equations_.size(); ++i)
     for (int j : equations_[i].variables())
@@ -23,6 +27,16 @@ double EquationProjector::residual(const std::vector<double>& point) const {
   double r = 0;
   for (const auto& e : equations_) r = std::max(r, std::abs(e.evaluate(point).mid()));
   return r;
+}
+
+bool EquationProjector::admissible(const std::vector<double>& point, double tolerance) const {
+  for (std::size_t i = 0; i < point.size() && i < domain_.size(); ++i)
+    if (!(point[i] >= domain_[i].lo() - tolerance && point[i] <= domain_[i].hi() + tolerance))
+      return false;
+  const Interval slack(-tolerance, tolerance);
+  for (const auto& c : inequalities_)
+    if (!c.may_hold(c.polynomial.evaluate(point).mid() + slack)) return false;
+  return true;
 }
 
 EquationProjector::Result EquationProjector::project(std::vector<double> start,
@@ -256,6 +270,51 @@ double polyline_length(const std::vector<std::vector<double>>& points, bool clos
   return length;
 }
 
+// An open path ends where the cover does, and the cover's last boxes may reach past a joint
+// limit, where the curve goes on but the hand cannot: the equations alone put the end points
+// there. Each end outside the inequalities is moved back along the path to where it crosses
+// them (bisection between it and the nearest admissible point, each trial projected onto the
+// equations), so a path that ends at a joint limit ends on it; points past that are dropped.
+void clip_ends(const EquationProjector& projector, SolutionPath& path) {
+  auto& points = path.points;
+  for (int end = 0; end < 2; ++end) {
+    auto outer_index = [&] { return end == 0 ? std::size_t{0} : points.size() - 1; };
+    auto inner_index = [&] { return end == 0 ? std::size_t{1} : points.size() - 2; };
+    // Drop end points while the next one in is also outside.
+    while (points.size() > 2 && !projector.admissible(points[outer_index()]) &&
+           !projector.admissible(points[inner_index()])) {
+      if (end == 0)
+        points.erase(points.begin());
+      else
+        points.pop_back();
+      for (int& b : path.branch_points) b = std::max(0, b - (end == 0 ? 1 : 0));
+    }
+    if (points.size() < 2 || projector.admissible(points[outer_index()]) ||
+        !projector.admissible(points[inner_index()]))
+      continue;
+    const std::vector<double> inner = points[inner_index()], outer = points[outer_index()];
+    std::vector<double> along(inner.size());
+    for (std::size_t i = 0; i < inner.size(); ++i) along[i] = outer[i] - inner[i];
+    std::vector<double> best = inner;
+    double lo = 0, hi = 1;
+    for (int step = 0; step < 40; ++step) {
+      const double t = 0.5 * (lo + hi);
+      std::vector<double> p(inner.size());
+      for (std::size_t i = 0; i < p.size(); ++i) p[i] = inner[i] + t * along[i];
+      const auto r = projector.project_across(p, along);
+      if (r.converged && projector.admissible(r.point)) {
+        lo = t;
+        best = r.point;
+      } else {
+        hi = t;
+      }
+    }
+    points[outer_index()] = best;
+  }
+  for (int& b : path.branch_points)
+    b = std::clamp(b, 0, std::max(0, static_cast<int>(points.size()) - 1));
+}
+
 }  // namespace
 
 SolutionPath trace_curve(const EquationProjector& projector, const std::vector<Box>& boxes,
@@ -345,6 +404,7 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
       while (node + 1 < kept_section.size() && kept_section[node + 1] <= section) ++node;
       path.branch_points.push_back(static_cast<int>(node));
     }
+  if (!path.closed) clip_ends(projector, path);
   for (const auto& p : path.points)
     path.largest_residual = std::max(path.largest_residual, projector.residual(p));
   path.length = polyline_length(path.points, path.closed);

@@ -33,12 +33,17 @@ class EquationProjector {
                         int most_steps = 30) const;
   // Largest |equation| at the point (midpoints of the interval coefficients).
   double residual(const std::vector<double>& point) const;
+  // The point satisfies the system's inequalities (joint limits, say) and lies in its domain,
+  // each to within `tolerance`.
+  bool admissible(const std::vector<double>& point, double tolerance = 1e-12) const;
   std::size_t variables() const { return variables_; }
 
  private:
   Result newton(std::vector<double> x, const std::vector<double>* direction, int most_steps) const;
 
   std::vector<Polynomial> equations_;
+  std::vector<Constraint> inequalities_;
+  Box domain_;
   std::vector<std::vector<std::pair<int, Polynomial>>> derivatives_;  // per equation
   std::size_t variables_ = 0;
 };
