@@ -150,8 +150,8 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
           for (int q = 0; q < 4; ++q) {
             const double phi = into_limits(config.joints[i][q], m.limits[q]);
             angles.push_back(phi / angle_unit);
-            // At a limit: within the tolerance of it, or past it (a path point projected
-            // onto the equations alone may overshoot the limit by up to a box width).
+            // At a limit: within the tolerance of it (a path that meets a limit ends on it,
+            // trace_curve), or past it (a closed path is not clipped).
             if (phi <= m.limits[q].lo() + limit_tolerance)
               at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", "lower"}});
             else if (phi >= m.limits[q].hi() - limit_tolerance)
