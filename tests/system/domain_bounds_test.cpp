@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "allgrasp/system/DomainBounds.hpp"
 #include "allgrasp/system/NormalForm.hpp"
@@ -76,6 +77,23 @@ TEST(DomainBounds, ChainsThroughVariablesBoundedInTurn) {
   const NormalForm form = to_normal_form(s);
   EXPECT_TRUE(form.system.variable(z).domain.is_bounded());
   EXPECT_TRUE(form.system.variable(x).domain.is_bounded());
+}
+
+TEST(DomainBounds, LongChainsStopAfterAFewRounds) {
+  // y_k = y_{k+1} + 1, only the last bounded: each round bounds one more (variables are taken
+  // in index order), so after the 50 rounds the far end is still unbounded, and the solver
+  // will name it; thousands of variables take no time.
+  PolynomialSystem s;
+  const int n = 3000;
+  for (int k = 0; k < n; ++k)
+    s.add_variable({"y" + std::to_string(k), k + 1 == n ? Interval(0, 1) : Interval::entire(),
+                    VariableRole::kOriginal});
+  for (int k = 0; k + 1 < n; ++k)
+    s.add_constraint({var(k) - var(k + 1) - Polynomial(Interval(1.0)), Relation::kEqual, 0});
+  const auto d = domains_bounded_by_constraints(s);
+  EXPECT_TRUE(d[n - 2].contains(Interval(1, 2)));
+  EXPECT_TRUE(d[n - 50].is_bounded());
+  EXPECT_FALSE(d[0].is_bounded());
 }
 
 }  // namespace

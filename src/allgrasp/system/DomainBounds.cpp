@@ -30,12 +30,25 @@ Interval root_enclosure(const Interval& a, const Interval& b, const Interval& c,
 
 std::vector<Interval> domains_bounded_by_constraints(const PolynomialSystem& system) {
   Box box = system.domain();
-  for (std::size_t round = 0; round < system.size(); ++round) {
+  // The constraints each unbounded variable occurs in (nothing to do, and no index to build,
+  // when every domain is bounded).
+  std::vector<std::vector<std::size_t>> occurs(box.size());
+  bool any = false;
+  for (const auto& x : box) any = any || (!x.is_empty() && !x.is_bounded());
+  if (!any) return std::vector<Interval>(box.begin(), box.end());
+  for (std::size_t c = 0; c < system.constraints().size(); ++c)
+    for (int v : system.constraints()[c].polynomial.variables())
+      if (!box[static_cast<std::size_t>(v)].is_bounded())
+        occurs[static_cast<std::size_t>(v)].push_back(c);
+  // A few rounds: each bounds every variable it can from those already bounded (a longer
+  // chain than this is left unbounded, which the solver then refuses by name).
+  for (int round = 0; round < 50; ++round) {
     bool bounded_one = false;
     for (std::size_t i = 0; i < box.size(); ++i) {
       if (box[i].is_empty() || box[i].is_bounded()) continue;
       const int x = static_cast<int>(i);
-      for (const auto& constraint : system.constraints()) {
+      for (std::size_t c : occurs[i]) {
+        const Constraint& constraint = system.constraints()[c];
         // c(x) = a x^2 + b x + rest, by the exponent of x in each term.
         std::array<Polynomial, 3> by_exponent;
         int degree = 0;
