@@ -47,14 +47,19 @@ void write_text(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-HandModel random_ma1_like_hand(std::mt19937_64& rng) {
+HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count) {
+  if (finger_count < 1 || finger_count > 5)
+    throw std::invalid_argument("random_ma1_like_hand: 1 to 5 fingers");
   HandModel hand;
   hand.name = "random-ma1-like";
-  const char* names[] = {"ring", "middle", "index", "thumb"};
-  for (int j = 0; j < 4; ++j) {
+  const char* names[] = {"ring", "middle", "index", "thumb", "little"};
+  // The little finger beside the ring finger; the first four are drawn first, as always, so
+  // that a seed gives the same four-finger hand whatever the count.
+  for (int j = 0; j < finger_count; ++j) {
     FingerModel f;
     f.name = names[j];
-    f.base = Eigen::Vector3d(0.01, -0.067 + 0.067 * j, 0.2) + 0.01 * random_unit(rng);
+    const double across = j < 4 ? -0.067 + 0.067 * j : -0.134;
+    f.base = Eigen::Vector3d(0.01, across, 0.2) + 0.01 * random_unit(rng);
     f.abduction_axis = random_unit(rng);
     f.zero_flexion_axis = Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), f.abduction_axis) *
                           f.abduction_axis.unitOrthogonal();

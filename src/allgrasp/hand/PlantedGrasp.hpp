@@ -13,8 +13,9 @@
 namespace allgrasp {
 
 // A hand of four fingers (ring, middle, index, thumb) near the MA-I's proportions, in metres
-// and radians; the thumb's second joint has a range wider than pi, as the MA-I thumb.
-HandModel random_ma1_like_hand(std::mt19937_64& rng);
+// and radians; the thumb's second joint has a range wider than pi, as the MA-I thumb. A fifth
+// finger ("little", beside the ring finger) when `finger_count` is 5; fewer fingers: the first.
+HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count = 4);
 
 struct PlantedGrasp {
   HandModel hand;
