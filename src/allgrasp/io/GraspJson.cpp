@@ -50,6 +50,35 @@ nlohmann::json matrix_json(const Eigen::Matrix4d& m, double length_unit) {
   return rows;
 }
 
+// Each joint's range over a component's boxes (from their cosine and sine, within the
+// joint's limits) and the object origin's, in the file's units.
+nlohmann::json component_extent(const HandModel& hand, const GraspFormulation& f,
+                                const SolveResult& result, const Component& component,
+                                double angle_unit, double length_unit) {
+  auto box = [&](int b) -> const Box& { return result.solutions[static_cast<std::size_t>(b)].box; };
+  nlohmann::json joints = nlohmann::json::object(), origin = nlohmann::json::array();
+  for (const FingerVariables& v : f.fingers) {
+    const FingerModel& m = hand.fingers[v.finger];
+    nlohmann::json ranges = nlohmann::json::array();
+    for (int q = 0; q < 4; ++q) {
+      Interval range = Interval::empty();
+      for (int b : component.boxes)
+        range = hull(range, angle_in_domain(angle_enclosure(box(b)[v.cosine[q]], box(b)[v.sine[q]],
+                                                            m.limits[q]),
+                                            m.limits[q]));
+      ranges.push_back({range.lo() / angle_unit, range.hi() / angle_unit});
+    }
+    joints[m.name] = ranges;
+  }
+  for (int k = 0; k < 3; ++k) {
+    Interval range = Interval::empty();
+    for (int b : component.boxes) range = hull(range, box(b)[f.origin[k]]);
+    origin.push_back(
+        {range.lo() * f.length_scale / length_unit, range.hi() * f.length_scale / length_unit});
+  }
+  return {{"joints", joints}, {"object_origin", origin}};
+}
+
 }  // namespace
 
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const GraspFormulation& f,
@@ -99,36 +128,9 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
                         {"boxes", component.boxes},
                         {"local_dimension", component.local_dimension},
                         {"matches_dimension", component.local_dimension == f.expected_dimension}};
-    // The extent: each joint's range over the component's boxes (from their cosine and sine,
-    // within the joint's limits) and the object origin's, in the file's units.
-    const bool boxes_known =
-        !component.boxes.empty() &&
-        static_cast<std::size_t>(component.boxes.back()) < result.solutions.size();
-    nlohmann::json joint_ranges = nlohmann::json::object(), origin_range = nlohmann::json::array();
-    for (std::size_t i = 0; i < f.fingers.size() && boxes_known; ++i) {
-      const FingerModel& m = hand.fingers[f.fingers[i].finger];
-      nlohmann::json ranges = nlohmann::json::array();
-      for (int q = 0; q < 4; ++q) {
-        Interval range = Interval::empty();
-        for (int b : component.boxes) {
-          const Box& box = result.solutions[static_cast<std::size_t>(b)].box;
-          range =
-              hull(range, angle_in_domain(angle_enclosure(box[f.fingers[i].cosine[q]],
-                                                          box[f.fingers[i].sine[q]], m.limits[q]),
-                                          m.limits[q]));
-        }
-        ranges.push_back({range.lo() / angle_unit, range.hi() / angle_unit});
-      }
-      joint_ranges[m.name] = ranges;
-    }
-    for (int k = 0; k < 3 && boxes_known; ++k) {
-      Interval range = Interval::empty();
-      for (int b : component.boxes)
-        range = hull(range, result.solutions[static_cast<std::size_t>(b)].box[f.origin[k]]);
-      origin_range.push_back(
-          {range.lo() * f.length_scale / length_unit, range.hi() * f.length_scale / length_unit});
-    }
-    if (boxes_known) j["extent"] = {{"joints", joint_ranges}, {"object_origin", origin_range}};
+    if (!component.boxes.empty() &&
+        static_cast<std::size_t>(component.boxes.back()) < result.solutions.size())
+      j["extent"] = component_extent(hand, f, result, component, angle_unit, length_unit);
     const SolutionPath& path = c < analysis.paths.size() ? analysis.paths[c] : SolutionPath{};
     if (!path.points.empty()) {
       nlohmann::json points = nlohmann::json::array();

@@ -283,11 +283,12 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
     // Drop end points while the next one in is also outside.
     while (points.size() > 2 && !projector.admissible(points[outer_index()]) &&
            !projector.admissible(points[inner_index()])) {
-      if (end == 0)
+      if (end == 0) {
         points.erase(points.begin());
-      else
-        points.pop_back();
-      for (int& b : path.branch_points) b = std::max(0, b - (end == 0 ? 1 : 0));
+        for (int& b : path.branch_points) b = std::max(0, b - 1);
+      } else {
+        points.pop_back();  // branch points past the end: clamped below
+      }
     }
     if (points.size() < 2 || projector.admissible(points[outer_index()]) ||
         !projector.admissible(points[inner_index()]))
