@@ -64,6 +64,12 @@ void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<Li
 LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& system, Options options)
     : system_(system), options_(options), lp_(std::make_unique<ClpSimplex>()) {
   lp_->setLogLevel(0);
+  // No scaling: the relaxation's rows are already of comparable size (cuts over a box), and
+  // CLP's scaled optimum gives duals whose safe bound (SafeBound) is markedly looser. One
+  // thread, side by side, without against with CLP's default scaling: MA-I grasp-points
+  // complete in 23 boxes, 7 910 LPs, 41 s against 577 boxes, 53 247 LPs, 243 s; Pramanik.bch
+  // 9.9 s against 22 s; Bellido 95 against 259 boxes; Dietmaier's platform the same.
+  lp_->scaling(0);
 }
 
 LinearRelaxationContractor::~LinearRelaxationContractor() = default;
@@ -159,76 +165,78 @@ void LinearRelaxationContractor::contract(Box& box) {
   const bool choosy = options_.productive_fraction > 0;
   if (choosy && productive_.size() != static_cast<std::size_t>(2 * count))
     productive_.assign(static_cast<std::size_t>(2 * count), 1);
-  for (int k = 0; k < count; ++k) {
-    for (int direction : {1, -1}) {
-      if (box[k].width() == 0) break;  // a point cannot shrink
-      const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
-      if (choosy && !productive_[slot]) continue;
-      if (direction > 0 ? at_lower[k] : at_upper[k]) {
-        if (choosy) productive_[slot] = 0;
-        continue;
-      }
-      if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
-      lp_->setObjectiveCoefficient(k, direction);
-      previous = k;
-      // Dual simplex also after an objective change: measured on Dietmaier's platform it
-      // finds 31 solutions in the time the warm primal finds 21 (its duals give tighter safe
-      // bounds), and it leaves Farkas rays for infeasible LPs. Keeping CLP's work areas between
-      // the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP, and
-      // after the first LP of a relaxation its factorization too (2: the matrix is the same,
-      // only the objective changed): one thread, Bellido 2.5 s against 4.4 s, the 40-posture
-      // platform 36 s against 54 s, Kin1 1.1 s against 1.4 s. (Whatever CLP returns, bounds
-      // come from SafeBound and emptiness from a checked Farkas ray.)
-      lp_->dual(0, same_matrix ? 3 : 1);
-      same_matrix = true;
-      ++statistics_.lp_solved;
-      if (lp_->isProvenPrimalInfeasible()) {
-        bool certified = certify_infeasible(rows, box);
-        if (!certified && options_.rigorous) {
-          // After an objective change CLP may have found the infeasibility in its primal
-          // phase, whose ray is often missing or inexact. With a zero objective every basis is
-          // dual feasible, so the dual simplex proves infeasibility itself and leaves a proper
-          // Farkas ray: one more LP, only on the boxes that may be empty.
-          lp_->setObjectiveCoefficient(previous, 0.0);
-          lp_->dual(0, 3);
-          ++statistics_.lp_solved;
-          certified = lp_->isProvenPrimalInfeasible() && certify_infeasible(rows, box);
-        }
-        if (!options_.rigorous || certified) {
-          ++statistics_.infeasible_certified;
-          box.set_empty();
-          return;
-        }
-        ++statistics_.infeasible_uncertified;
-        return;  // no safe information from this LP
-      }
-      if (!lp_->isProvenOptimal()) {  // cut short (iteration limit) or numerically lost
-        ++statistics_.bounds_dropped;
-        continue;
-      }
-      mark_bounds();
-      double bound;
-      if (options_.rigorous) {
-        std::fill(dense.begin(), dense.end(), 0.0);
-        dense[k] = direction;
-        const double* duals = lp_->dualRowSolution();
-        bound = safe_lower_bound(rows, dense, std::vector<double>(duals, duals + m), box);
-      } else {
-        bound = lp_->objectiveValue();
-      }
-      if (!std::isfinite(bound)) {
-        ++statistics_.bounds_dropped;
-        continue;
-      }
-      // direction * x_k >= bound
-      const Interval narrowed =
-          direction > 0 ? Interval(bound, box[k].hi()) : Interval(box[k].lo(), -bound);
-      const double before = box[k].width();
-      box[k] = intersect(box[k], narrowed);
-      if (choosy)
-        productive_[slot] = !(box[k].width() > (1 - options_.productive_fraction) * before);
-      if (box[k].is_empty()) return;
+  // Every minimum first, then every maximum: consecutive LPs end at nearby vertices, so the
+  // warm start takes fewer pivots than alternating min x_k, max x_k (one thread, side by side:
+  // Bellido 0.80 s against 1.0 s, Kin1 about the same).
+  for (int step = 0; step < 2 * count; ++step) {
+    const int k = step % count;
+    const int direction = step < count ? 1 : -1;
+    if (box[k].width() == 0) continue;  // a point cannot shrink
+    const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
+    if (choosy && !productive_[slot]) continue;
+    if (direction > 0 ? at_lower[k] : at_upper[k]) {
+      if (choosy) productive_[slot] = 0;
+      continue;
     }
+    if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
+    lp_->setObjectiveCoefficient(k, direction);
+    previous = k;
+    // Dual simplex also after an objective change: measured on Dietmaier's platform it
+    // finds 31 solutions in the time the warm primal finds 21 (its duals give tighter safe
+    // bounds), and it leaves Farkas rays for infeasible LPs. Keeping CLP's work areas between
+    // the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP, and
+    // after the first LP of a relaxation its factorization too (2: the matrix is the same,
+    // only the objective changed): one thread, Bellido 2.5 s against 4.4 s, the 40-posture
+    // platform 36 s against 54 s, Kin1 1.1 s against 1.4 s. (Whatever CLP returns, bounds
+    // come from SafeBound and emptiness from a checked Farkas ray.)
+    lp_->dual(0, same_matrix ? 3 : 1);
+    same_matrix = true;
+    ++statistics_.lp_solved;
+    if (lp_->isProvenPrimalInfeasible()) {
+      bool certified = certify_infeasible(rows, box);
+      if (!certified && options_.rigorous) {
+        // After an objective change CLP may have found the infeasibility in its primal
+        // phase, whose ray is often missing or inexact. With a zero objective every basis is
+        // dual feasible, so the dual simplex proves infeasibility itself and leaves a proper
+        // Farkas ray: one more LP, only on the boxes that may be empty.
+        lp_->setObjectiveCoefficient(previous, 0.0);
+        lp_->dual(0, 3);
+        ++statistics_.lp_solved;
+        certified = lp_->isProvenPrimalInfeasible() && certify_infeasible(rows, box);
+      }
+      if (!options_.rigorous || certified) {
+        ++statistics_.infeasible_certified;
+        box.set_empty();
+        return;
+      }
+      ++statistics_.infeasible_uncertified;
+      return;  // no safe information from this LP
+    }
+    if (!lp_->isProvenOptimal()) {  // cut short (iteration limit) or numerically lost
+      ++statistics_.bounds_dropped;
+      continue;
+    }
+    mark_bounds();
+    double bound;
+    if (options_.rigorous) {
+      std::fill(dense.begin(), dense.end(), 0.0);
+      dense[k] = direction;
+      const double* duals = lp_->dualRowSolution();
+      bound = safe_lower_bound(rows, dense, std::vector<double>(duals, duals + m), box);
+    } else {
+      bound = lp_->objectiveValue();
+    }
+    if (!std::isfinite(bound)) {
+      ++statistics_.bounds_dropped;
+      continue;
+    }
+    // direction * x_k >= bound
+    const Interval narrowed =
+        direction > 0 ? Interval(bound, box[k].hi()) : Interval(box[k].lo(), -bound);
+    const double before = box[k].width();
+    box[k] = intersect(box[k], narrowed);
+    if (choosy) productive_[slot] = !(box[k].width() > (1 - options_.productive_fraction) * before);
+    if (box[k].is_empty()) return;
   }
 }
 
