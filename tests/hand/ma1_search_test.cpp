@@ -1,0 +1,78 @@
+// The paper's isolated-solution experiment end to end (issue #4): MA-I grasp-points through the
+// complete solver with the options `allgrasp grasp` uses. Complete, exactly two
+// configurations, both certified and real grasps, the planted one among them, and the same
+// answer at another sigma. The box count guards the relaxation's tightness: with CLP's
+// default scaling (looser safe bounds) the same search took 577 boxes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
+#include "allgrasp/io/HandYaml.hpp"
+#include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+
+namespace allgrasp {
+namespace {
+
+const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
+
+double largest_joint_difference(const HandConfiguration& a, const HandConfiguration& b) {
+  double worst = 0;
+  for (std::size_t j = 0; j < a.joints.size(); ++j)
+    for (int i = 0; i < 4; ++i)
+      worst = std::max(worst, std::fabs(std::remainder(a.joints[j][i] - b.joints[j][i], 2 * M_PI)));
+  return worst;
+}
+
+TEST(Ma1Search, GraspPointsGivesTwoCertifiedConfigurationsWithThePlant) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
+  const Grasp grasp = read_grasp_yaml(kData + "/grasp-points.yaml");
+  const HandModel hand = read_hand_yaml(grasp.hand);
+  check_grasp_against_hand(grasp, hand);
+  const HandConfiguration plant =
+      read_configuration_file(kData + "/grasp-points.plant.json", grasp);
+  const GraspFormulation f = formulate_grasp(hand, grasp);
+  const LiftedSystem lifted = lift(to_normal_form(f.system));
+
+  std::vector<std::vector<HandConfiguration>> answers;
+  for (double sigma : {1e-6, 1e-3}) {
+    SolverOptions options;
+    options.threads = 2;
+    options.sigma = sigma;
+    options.time_limit = 300;
+    options = grasp_search_options(hand, grasp, f, options);
+    const SolveResult r = solve(lifted, options);
+    ASSERT_EQ(r.status, SolveStatus::kComplete) << "sigma " << sigma;
+    EXPECT_LE(r.statistics.boxes_processed, 80) << "sigma " << sigma;
+    ASSERT_EQ(r.solutions.size(), 2u) << "sigma " << sigma;
+    std::vector<HandConfiguration> found;
+    bool planted = false;
+    for (const auto& s : r.solutions) {
+      EXPECT_TRUE(s.certified) << "sigma " << sigma;
+      const HandConfiguration c = decode_configuration(f, s.box);
+      const GraspResidual residual = grasp_residual(hand, grasp, c);
+      EXPECT_LT(residual.distance, 1e-9) << "metres";
+      EXPECT_LT(residual.normal_angle, 1e-9) << "radians";
+      planted = planted || largest_joint_difference(c, plant) < 1e-6;
+      found.push_back(c);
+    }
+    EXPECT_TRUE(planted) << "sigma " << sigma << ": the planted configuration is missing";
+    // Two different configurations, not one found twice.
+    EXPECT_GT(largest_joint_difference(found[0], found[1]), 1e-3);
+    answers.push_back(found);
+  }
+  // The same two configurations at both sigmas (certified: both are the exact solutions).
+  for (const auto& a : answers[0]) {
+    bool matched = false;
+    for (const auto& b : answers[1]) matched = matched || largest_joint_difference(a, b) < 1e-6;
+    EXPECT_TRUE(matched);
+  }
+}
+
+}  // namespace
+}  // namespace allgrasp
