@@ -171,7 +171,7 @@ TEST_F(Scale, GraspLpProductiveFlagChangesTheLpWork) {
 
 TEST_F(Scale, MpiStoppedGraspKeepsThePlantedConfiguration) {
   if (!fs::exists(kMa1)) GTEST_SKIP() << kMa1 << " is absent";
-  // The grasp is not fast enough to finish yet: stop both searches after a few boxes; each
+  // Stop both searches after a few boxes (the whole search is hand.Ma1Search's): each
   // stopped result must still hold the planted configuration in a solution or an open box.
   const std::string grasp = kMa1 + "/grasp-points.yaml";
   ASSERT_EQ(run({"grasp", grasp, "--threads", "1", "--max-boxes", "2", "--json", path("one.json")})
