@@ -10,6 +10,7 @@
 
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/hand/LocalGraspSolver.hpp"
 #include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
@@ -21,12 +22,9 @@ namespace {
 
 const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
 
-double largest_joint_difference(const HandConfiguration& a, const HandConfiguration& b) {
-  double worst = 0;
-  for (std::size_t j = 0; j < a.joints.size(); ++j)
-    for (int i = 0; i < 4; ++i)
-      worst = std::max(worst, std::fabs(std::remainder(a.joints[j][i] - b.joints[j][i], 2 * M_PI)));
-  return worst;
+// Every joint within `tolerance` radians (the object pose follows from the joints).
+bool same_joints(const HandConfiguration& a, const HandConfiguration& b, double tolerance) {
+  return same_configuration(a, b, tolerance, INFINITY);
 }
 
 TEST(Ma1Search, GraspPointsGivesTwoCertifiedConfigurationsWithThePlant) {
@@ -58,18 +56,18 @@ TEST(Ma1Search, GraspPointsGivesTwoCertifiedConfigurationsWithThePlant) {
       const GraspResidual residual = grasp_residual(hand, grasp, c);
       EXPECT_LT(residual.distance, 1e-9) << "metres";
       EXPECT_LT(residual.normal_angle, 1e-9) << "radians";
-      planted = planted || largest_joint_difference(c, plant) < 1e-6;
+      planted = planted || same_joints(c, plant, 1e-6);
       found.push_back(c);
     }
     EXPECT_TRUE(planted) << "sigma " << sigma << ": the planted configuration is missing";
     // Two different configurations, not one found twice.
-    EXPECT_GT(largest_joint_difference(found[0], found[1]), 1e-3);
+    EXPECT_FALSE(same_joints(found[0], found[1], 1e-3));
     answers.push_back(found);
   }
   // The same two configurations at both sigmas (certified: both are the exact solutions).
   for (const auto& a : answers[0]) {
     bool matched = false;
-    for (const auto& b : answers[1]) matched = matched || largest_joint_difference(a, b) < 1e-6;
+    for (const auto& b : answers[1]) matched = matched || same_joints(a, b, 1e-6);
     EXPECT_TRUE(matched);
   }
 }

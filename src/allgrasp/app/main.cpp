@@ -338,9 +338,12 @@ int main(int argc, char** argv) {
   grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
       ->check(CLI::NonNegativeNumber);
   std::optional<double> grasp_lp_productive;
+  char grasp_productive[32];
+  std::snprintf(grasp_productive, sizeof grasp_productive, "%g",
+                allgrasp::kGraspProductiveFraction);
   grasp_cmd
       ->add_option("--lp-productive", grasp_lp_productive,
-                   std::string(kLpProductiveHelp) + "; default 0.01 for grasps")
+                   std::string(kLpProductiveHelp) + "; default " + grasp_productive + " for grasps")
       ->check(CLI::Range(0.0, 1.0));
 
   PathOptions path_options;

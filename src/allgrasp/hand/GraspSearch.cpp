@@ -27,7 +27,7 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // last time. MA-I grasp-points, one thread, two runs side by side each: 0.005 260 s (575
   // boxes, 55 635 LPs), 0.02 255 s (723, 62 532), 0.05 340 s (903, 72 975), all LPs 359 s
   // (359 boxes, 82 190 LPs).
-  options.relaxation_productive_fraction = 0.01;
+  options.relaxation_productive_fraction = kGraspProductiveFraction;
   return options;
 }
 

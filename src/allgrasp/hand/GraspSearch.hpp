@@ -7,6 +7,9 @@
 
 namespace allgrasp {
 
+// SolverOptions::relaxation_productive_fraction for grasps (measured in GraspSearch.cpp).
+inline constexpr double kGraspProductiveFraction = 0.01;
+
 // `options` with the grasp's search strategy: each finger's inverse kinematics as a contractor
 // (FingerInverseKinematics), splits on the object pose first (the joints follow from it),
 // Krawczyk on every box. The contractor keeps its own copy of the constants it needs.

@@ -40,9 +40,10 @@ struct SolverOptions {
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx
   // 1330 / 1757, 0.39 / 0.57 s; Dietmaier.bch 212k / 264k, 87 / 118 s; Bellido 7702 / 8500;
   // Pramanik 14.0k / 19.3k (1581 / 1377 boxes, about the same time); Fourbar 82k / 122k, about
-  // the same time. At 0.01 Dietmaier.bch does not finish in 200 s (11 160 boxes against
-  // 4 361: the LPs skipped are the ones that close boxes once the solutions are known), while
-  // grasps gain most there (they set 0.01).
+  // the same time. At 0.01, while CLP still scaled its LPs, Dietmaier.bch did not finish in
+  // 200 s (11 160 boxes against 4 361); unscaled it completes at 0.01 (64.5 s) but no faster
+  // than at 1e-3, nor are the platform, Pramanik or Bellido. Grasps gain most at 0.01 (they
+  // set kGraspProductiveFraction).
   double relaxation_productive_fraction = 1e-3;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
