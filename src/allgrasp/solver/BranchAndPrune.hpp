@@ -35,6 +35,8 @@ struct SolverOptions {
   bool use_linear_relaxation = true;
   // LinearRelaxationContractor::Options::warm_start (grasps set it).
   bool warm_start_relaxation = false;
+  // LinearRelaxationContractor::Options::objective_bases.
+  bool relaxation_objective_bases = true;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

@@ -189,8 +189,27 @@ void LinearRelaxationContractor::contract(Box& box) {
     // only the objective changed): one thread, Bellido 2.5 s against 4.4 s, the 40-posture
     // platform 36 s against 54 s, Kin1 1.1 s against 1.4 s. (Whatever CLP returns, bounds
     // come from SafeBound and emptiness from a checked Farkas ray.)
-    lp_->dual(0, same_matrix ? 3 : 1);
+    // An objective's own last optimal basis is a far better start than the previous
+    // objective's optimum, even though CLP must factorize it afresh (startFinishOptions 1, not
+    // 3). One thread, side by side, against the previous objective's basis: MA-I grasp-points
+    // 17.0 against 30.5 s (same 23 boxes); Pramanik 5.8 against 9.2 s; Dietmaier's platform
+    // 15.7 against 22.5 s; Bellido 0.56 against 0.99 s; Kin1 0.36 against 0.44 s.
+    bool restored = false;
+    if (options_.objective_bases) {
+      if (objective_basis_.size() != static_cast<std::size_t>(2 * count))
+        objective_basis_.assign(static_cast<std::size_t>(2 * count), {});
+      const auto& saved = objective_basis_[slot];
+      if (saved.size() == static_cast<std::size_t>(n + m)) {
+        lp_->copyinStatus(saved.data());
+        restored = true;
+      }
+    }
+    lp_->dual(0, same_matrix && !restored ? 3 : 1);
     same_matrix = true;
+    if (options_.objective_bases && lp_->isProvenOptimal() && lp_->statusExists()) {
+      const unsigned char* status = lp_->statusArray();
+      objective_basis_[slot].assign(status, status + n + m);
+    }
     ++statistics_.lp_solved;
     if (lp_->isProvenPrimalInfeasible()) {
       bool certified = certify_infeasible(rows, box);

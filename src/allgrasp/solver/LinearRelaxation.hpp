@@ -37,6 +37,9 @@ class LinearRelaxationContractor : public Contractor {
     // After a box's first relaxation, solve only the LPs (variable and direction) that
     // narrowed their bound by at least this fraction of its width the last time (0: all).
     double productive_fraction = 0;
+    // Start each LP (variable and direction) from the basis the same objective's last LP ended
+    // in, on any earlier box of this contractor (see objective_basis_).
+    bool objective_bases = true;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
@@ -67,6 +70,11 @@ class LinearRelaxationContractor : public Contractor {
   // Per original variable and direction (2 k, 2 k + 1 for min, max): did its last LP on this
   // box narrow the bound enough (Options::productive_fraction)? Empty: a new box.
   std::vector<char> productive_;
+  // Per objective (slot 2 k, 2 k + 1 as productive_), the optimal basis of its last LP: the
+  // optimum of min x_k moves little from one pass or box to the next, while the optima of
+  // consecutive objectives lie far apart (MA-I grasp: 32 pivots per LP from the objective's own
+  // basis, 82 from the previous objective's). Empty: none yet, or of another row count.
+  std::vector<std::vector<unsigned char>> objective_basis_;
 };
 
 }  // namespace allgrasp
