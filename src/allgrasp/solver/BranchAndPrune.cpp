@@ -424,9 +424,15 @@ class SearchWorker {
   // A solution of the equations proven unique in its region; recorded if it also satisfies
   // the inequalities and lies in the domain.
   void try_certify(const Box& box) {
-    const auto point = krawczyk_.newton(head(box, system_.form_count).midpoint());
+    const Box form = head(box, system_.form_count);
+    const auto point = krawczyk_.newton(form.midpoint());
     if (!point) return;
-    const auto certificate = krawczyk_.certify_around(head(box, system_.form_count), *point);
+    // Newton from a box's midpoint mostly lands on a solution certified already (MA-I: 181
+    // certificates of its 2 solutions): then only a region holding the whole box is news.
+    const auto certificate =
+        shared_.inside_certified(Box(std::vector<Interval>(point->begin(), point->end())))
+            ? krawczyk_.certify_region(form, *point)
+            : krawczyk_.certify_around(form, *point);
     if (!certificate) return;
     const Box& e = certificate->enclosure;
     if (!domain_.contains(e)) return;

@@ -155,6 +155,12 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_near(
 
 std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_around(
     const Box& box, const std::vector<double>& point) const {
+  if (auto certificate = certify_region(box, point)) return certificate;
+  return certify_near(point);
+}
+
+std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_region(
+    const Box& box, const std::vector<double>& point) const {
   if (!applies_) return std::nullopt;
   const std::size_t n = variables_;
   std::vector<Interval> v(n);
@@ -165,7 +171,7 @@ std::optional<KrawczykOperator::Certificate> KrawczykOperator::certify_around(
   }
   const Result r = apply(Box(v));
   if (r.unique) return Certificate{Box(v), tighten(r.image)};
-  return certify_near(point);
+  return std::nullopt;
 }
 
 int KrawczykOperator::largest_smear(const Box& box, std::size_t count) const {

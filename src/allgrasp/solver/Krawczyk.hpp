@@ -41,6 +41,9 @@ class KrawczykOperator {
   // The same with the region grown to hold `box` too (then every solution in `box` is the
   // certified one); falls back to certify_near when the larger region cannot be proven.
   std::optional<Certificate> certify_around(const Box& box, const std::vector<double>& point) const;
+  // Only the grown region of certify_around, without the fallback (for a point whose solution
+  // is certified already, where only a region holding `box` is news).
+  std::optional<Certificate> certify_region(const Box& box, const std::vector<double>& point) const;
 
   // The variable among the first `count` with the largest relative smear over `box`:
   // sum over equations i of |d f_i / d x_j| w(x_j) / sum_k |d f_i / d x_k| w(x_k), the share of
