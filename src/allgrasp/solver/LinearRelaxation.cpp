@@ -206,6 +206,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     }
     lp_->dual(0, same_matrix && !restored ? 3 : 1);
     same_matrix = true;
+    statistics_.pivots += lp_->numberIterations();
     if (options_.objective_bases && lp_->isProvenOptimal() && lp_->statusExists()) {
       const unsigned char* status = lp_->statusArray();
       objective_basis_[slot].assign(status, status + n + m);
@@ -221,6 +222,7 @@ void LinearRelaxationContractor::contract(Box& box) {
         lp_->setObjectiveCoefficient(previous, 0.0);
         lp_->dual(0, 3);
         ++statistics_.lp_solved;
+        statistics_.pivots += lp_->numberIterations();
         certified = lp_->isProvenPrimalInfeasible() && certify_infeasible(rows, box);
       }
       if (!options_.rigorous || certified) {

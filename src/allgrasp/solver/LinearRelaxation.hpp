@@ -20,6 +20,7 @@ namespace allgrasp {
 
 struct LinearRelaxationStatistics {
   long lp_solved = 0;
+  long pivots = 0;  // simplex iterations over all LPs
   long infeasible_certified = 0;
   long infeasible_uncertified = 0;  // CLP said infeasible but no certificate: box kept
   long bounds_dropped = 0;          // an LP cut short, or an optimum whose safe bound was unusable
