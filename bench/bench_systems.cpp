@@ -4,7 +4,7 @@
 // come from a line "// expected-solutions: N" in the file, or from --expect NAME=N.
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
-//                 [--no-objective-bases]
+//                 [--no-objective-bases] [--min-reduction R]
 //                 [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool split_by_smear = false;
   bool objective_bases = true;
+  double min_reduction = allgrasp::SolverOptions{}.min_reduction;
   double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
   std::map<std::string, std::string> expected;
   std::vector<fs::path> files;
@@ -49,6 +50,8 @@ int main(int argc, char** argv) {
       threads = std::stoi(argv[++i]);
     } else if (a == "--split-by-smear") {
       split_by_smear = true;
+    } else if (a == "--min-reduction" && i + 1 < argc) {
+      min_reduction = std::stod(argv[++i]);
     } else if (a == "--no-objective-bases") {
       objective_bases = false;
     } else if (a == "--lp-productive" && i + 1 < argc) {
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
       options.split_by_smear = split_by_smear;
       options.relaxation_productive_fraction = lp_productive;
       options.relaxation_objective_bases = objective_bases;
+      options.min_reduction = min_reduction;
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });
