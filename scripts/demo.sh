@@ -7,10 +7,10 @@ build="${1:-build}"
 cd "$(dirname "$0")/.."
 ma1=../shared/data/ma1/grasp-points.yaml
 if [ -f "$ma1" ]; then
-  # The complete search takes about 7 s on two cores; the limit only guards a slower
+  # The complete search takes 7-8 s on two cores; the limit only guards a slower
   # machine, where 'stopped' says the list may be partial.
   limit="${ALLGRASP_DEMO_TIME_LIMIT:-900}"
-  echo "== $ma1: MA-I hand, ring and middle fingers coupled (every configuration; about 7 s)"
+  echo "== $ma1: MA-I hand, ring and middle fingers coupled (every configuration; about 8 s)"
   "$build/allgrasp" grasp "$ma1" --table --time-limit "$limit"
   echo
 else
