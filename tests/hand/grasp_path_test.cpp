@@ -14,15 +14,12 @@
 #include <set>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
-#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/GraspJson.hpp"
-#include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/solver/SolutionPath.hpp"
+#include "ma1_test_support.hpp"
 
 namespace allgrasp {
 namespace {
-
-const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
 
 double distance(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0;
@@ -72,13 +69,10 @@ std::vector<std::vector<double>> continuation(const PolynomialSystem& system,
 }
 
 TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
-  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
-  const Grasp grasp = read_grasp_yaml(kData + "/grasp-curve.yaml");
-  const HandModel hand = read_hand_yaml(grasp.hand);
-  check_grasp_against_hand(grasp, hand);
+  if (!std::filesystem::exists(test::kMa1Data)) GTEST_SKIP() << test::kMa1Data << " is absent";
+  const auto [grasp, hand, plant] = test::read_ma1_grasp("grasp-curve");
   const GraspFormulation f = formulate_grasp(hand, grasp);
   ASSERT_EQ(f.expected_dimension, 1);
-  const HandConfiguration plant = read_configuration_file(kData + "/grasp-curve.plant.json", grasp);
   const std::vector<double> x0 = configuration_point(f, hand, plant);
 
   const double sigma = 0.02;

@@ -10,8 +10,7 @@
 
 #include "allgrasp/hand/LocalGraspSolver.hpp"
 #include "allgrasp/hand/PlantedGrasp.hpp"
-#include "allgrasp/io/ConfigurationJson.hpp"
-#include "allgrasp/io/HandYaml.hpp"
+#include "ma1_test_support.hpp"
 #include "support/random.hpp"
 
 namespace allgrasp {
@@ -113,13 +112,8 @@ TEST(LocalGraspSolver, ConvergesToThePlantedConfigurationFromNearby) {
 }
 
 TEST(LocalGraspSolver, ConvergesOnTheMa1PlantFromNearby) {
-  const std::string data = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
-  if (!std::filesystem::exists(data)) GTEST_SKIP() << data << " is absent";
-  const Grasp grasp = read_grasp_yaml(data + "/grasp-points.yaml");
-  const HandModel hand = read_hand_yaml(grasp.hand);
-  check_grasp_against_hand(grasp, hand);
-  const HandConfiguration planted =
-      read_configuration_file(data + "/grasp-points.plant.json", grasp);
+  if (!std::filesystem::exists(test::kMa1Data)) GTEST_SKIP() << test::kMa1Data << " is absent";
+  const auto [grasp, hand, planted] = test::read_ma1_grasp("grasp-points");
   const LocalGraspSolver solver(hand, grasp);
   Rng rng(5);
   for (int trial = 0; trial < 10; ++trial) {

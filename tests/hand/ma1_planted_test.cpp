@@ -5,24 +5,17 @@
 #include <filesystem>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
-#include "allgrasp/io/ConfigurationJson.hpp"
-#include "allgrasp/io/HandYaml.hpp"
+#include "ma1_test_support.hpp"
 
 namespace allgrasp {
 namespace {
 
-const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
-
 class Ma1Planted : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Ma1Planted, PlantSatisfiesTheFormulation) {
-  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
+  if (!std::filesystem::exists(test::kMa1Data)) GTEST_SKIP() << test::kMa1Data << " is absent";
   const std::string name = GetParam();
-  const Grasp grasp = read_grasp_yaml(kData + "/" + name + ".yaml");
-  const HandModel hand = read_hand_yaml(grasp.hand);
-  check_grasp_against_hand(grasp, hand);
-  const HandConfiguration plant =
-      read_configuration_file(kData + "/" + name + ".plant.json", grasp);
+  const auto [grasp, hand, plant] = test::read_ma1_grasp(name);
   const GraspResidual residual = grasp_residual(hand, grasp, plant);
   EXPECT_LT(residual.distance, 1e-9) << "metres";
   EXPECT_LT(residual.normal_angle, 1e-7) << "radians";

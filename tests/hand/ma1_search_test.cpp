@@ -11,16 +11,13 @@
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/hand/LocalGraspSolver.hpp"
-#include "allgrasp/io/ConfigurationJson.hpp"
-#include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/system/NormalForm.hpp"
+#include "ma1_test_support.hpp"
 
 namespace allgrasp {
 namespace {
-
-const std::string kData = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
 
 // Every joint within `tolerance` radians (the object pose follows from the joints).
 bool same_joints(const HandConfiguration& a, const HandConfiguration& b, double tolerance) {
@@ -28,12 +25,8 @@ bool same_joints(const HandConfiguration& a, const HandConfiguration& b, double 
 }
 
 TEST(Ma1Search, GraspPointsGivesTwoCertifiedConfigurationsWithThePlant) {
-  if (!std::filesystem::exists(kData)) GTEST_SKIP() << kData << " is absent";
-  const Grasp grasp = read_grasp_yaml(kData + "/grasp-points.yaml");
-  const HandModel hand = read_hand_yaml(grasp.hand);
-  check_grasp_against_hand(grasp, hand);
-  const HandConfiguration plant =
-      read_configuration_file(kData + "/grasp-points.plant.json", grasp);
+  if (!std::filesystem::exists(test::kMa1Data)) GTEST_SKIP() << test::kMa1Data << " is absent";
+  const auto [grasp, hand, plant] = test::read_ma1_grasp("grasp-points");
   const GraspFormulation f = formulate_grasp(hand, grasp);
   const LiftedSystem lifted = lift(to_normal_form(f.system));
 
