@@ -165,8 +165,9 @@ void LinearRelaxationContractor::contract(Box& box) {
   const bool choosy = options_.productive_fraction > 0;
   if (choosy && productive_.size() != static_cast<std::size_t>(2 * count))
     productive_.assign(static_cast<std::size_t>(2 * count), 1);
-  // Every minimum first, then every maximum: consecutive LPs end at nearby vertices, so the
-  // warm start takes fewer pivots than alternating min x_k, max x_k (one thread, side by side:
+  // Every minimum first, then every maximum: consecutive LPs end at nearby vertices, so an LP
+  // that has no basis of its own yet (objective_basis_) starts closer to its optimum than when
+  // alternating min x_k, max x_k (measured before those bases, one thread, side by side:
   // Bellido 0.80 s against 1.0 s, Kin1 about the same).
   for (int step = 0; step < 2 * count; ++step) {
     const int k = step % count;
@@ -184,16 +185,15 @@ void LinearRelaxationContractor::contract(Box& box) {
     // Dual simplex also after an objective change: measured on Dietmaier's platform it
     // finds 31 solutions in the time the warm primal finds 21 (its duals give tighter safe
     // bounds), and it leaves Farkas rays for infeasible LPs. Keeping CLP's work areas between
-    // the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP, and
-    // after the first LP of a relaxation its factorization too (2: the matrix is the same,
-    // only the objective changed): one thread, Bellido 2.5 s against 4.4 s, the 40-posture
-    // platform 36 s against 54 s, Kin1 1.1 s against 1.4 s. (Whatever CLP returns, bounds
-    // come from SafeBound and emptiness from a checked Farkas ray.)
-    // An objective's own last optimal basis is a far better start than the previous
-    // objective's optimum, even though CLP must factorize it afresh (startFinishOptions 1, not
-    // 3). One thread, side by side, against the previous objective's basis: MA-I grasp-points
-    // 17.0 against 30.5 s (same 23 boxes); Pramanik 5.8 against 9.2 s; Dietmaier's platform
-    // 15.7 against 22.5 s; Bellido 0.56 against 0.99 s; Kin1 0.36 against 0.44 s.
+    // the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP; its
+    // factorization too (2) while the basis is the one the previous LP ended in: one thread,
+    // Bellido 2.5 s against 4.4 s, the 40-posture platform 36 s against 54 s, Kin1 1.1 s
+    // against 1.4 s. An objective's own last optimal basis is a far better start still, even
+    // though CLP must factorize it afresh (1, not 3): one thread, side by side, against the
+    // previous objective's basis, MA-I grasp-points 17.0 against 30.5 s (same 23 boxes);
+    // Pramanik 5.8 against 9.2 s; Dietmaier's platform 15.7 against 22.5 s; Bellido 0.56
+    // against 0.99 s; Kin1 0.36 against 0.44 s. (Whatever CLP returns, bounds come from
+    // SafeBound and emptiness from a checked Farkas ray.)
     bool restored = false;
     if (options_.objective_bases) {
       if (objective_basis_.size() != static_cast<std::size_t>(2 * count))
