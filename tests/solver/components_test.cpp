@@ -228,5 +228,34 @@ TEST(TraceCurve, ClosedCurveResampledOnTheEquations) {
   }
 }
 
+// Three boxes on the circle are too few for their shape to show; the equations are regular
+// there, so they are a piece of a curve, not a point. At the origin of x^2 + y^2 = 0 (one
+// equation, two variables, but an isolated real solution) the Jacobian vanishes: a point.
+TEST(AnalyseSolutions, ShortPieceOfARegularCurveIsACurve) {
+  const double w = 0.01;
+  std::vector<Box> boxes;
+  for (int k = 0; k < 3; ++k) {
+    const double t = 0.3 + k * w;
+    const double x = std::cos(t), y = std::sin(t);
+    boxes.push_back(Box(std::vector<Interval>{Interval(x - w, x + w), Interval(y - w, y + w),
+                                              Interval(x * y - w, x * y + w)}));
+  }
+  const SolutionAnalysis analysis = analyse_solutions(circle_system(), boxes, 3, false, w);
+  ASSERT_EQ(analysis.components.size(), 1u);
+  EXPECT_EQ(analysis.components[0].kind, ComponentKind::kCurve);
+  EXPECT_EQ(analysis.components[0].local_dimension, 1);
+
+  PolynomialSystem origin;
+  for (const char* name : {"x", "y"})
+    origin.add_variable({name, Interval(-1, 1), VariableRole::kOriginal});
+  const auto x = Polynomial::variable(0), y = Polynomial::variable(1);
+  origin.add_constraint({x * x + y * y, Relation::kEqual});
+  const std::vector<Box> around{
+      Box(std::vector<Interval>{Interval(-1e-3, 1e-3), Interval(-1e-3, 1e-3)})};
+  const SolutionAnalysis single = analyse_solutions(origin, around, 2, false, 2e-3);
+  ASSERT_EQ(single.components.size(), 1u);
+  EXPECT_EQ(single.components[0].kind, ComponentKind::kPoint);
+}
+
 }  // namespace
 }  // namespace allgrasp

@@ -150,6 +150,7 @@ nlohmann::json checkpoint_json(const SearchState& state, const std::string& fing
   const auto& s = state.statistics;
   out["stats"] = {{"boxes_processed", s.boxes_processed},
                   {"boxes_split", s.boxes_split},
+                  {"boxes_as_graphs", s.boxes_as_graphs},
                   {"lp_solved", s.lp_solved},
                   {"lp_infeasible_uncertified", s.infeasible_uncertified},
                   {"lp_bounds_dropped", s.bounds_dropped},
@@ -212,6 +213,8 @@ SearchState checkpoint_from_json(const nlohmann::json& json, const std::string& 
   auto& s = state.statistics;
   s.boxes_processed = r.count(stats, "boxes_processed");
   s.boxes_split = r.count(stats, "boxes_split");
+  // Absent from checkpoints written before it was counted.
+  if (stats.contains("boxes_as_graphs")) s.boxes_as_graphs = r.count(stats, "boxes_as_graphs");
   s.lp_solved = r.count(stats, "lp_solved");
   s.infeasible_uncertified = r.count(stats, "lp_infeasible_uncertified");
   s.bounds_dropped = r.count(stats, "lp_bounds_dropped");

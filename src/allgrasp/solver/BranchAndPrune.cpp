@@ -95,6 +95,7 @@ class SharedSearch {
     processed_ += s.boxes_processed;
     split_ += s.boxes_split;
     statistics_.lp_solved += s.lp_solved;
+    statistics_.boxes_as_graphs += s.boxes_as_graphs;
     statistics_.infeasible_uncertified += s.infeasible_uncertified;
     statistics_.bounds_dropped += s.bounds_dropped;
     statistics_.peak_memory_mb = std::max(statistics_.peak_memory_mb, s.peak_memory_mb);
@@ -147,6 +148,7 @@ class SharedSearch {
   struct Outcome {
     enum Kind { kDiscarded, kSplit, kSolution, kAbandoned } kind = kDiscarded;
     Box first, second;
+    bool graph = false;  // the box was narrowed as a graph (SearchWorker::narrow_as_graph)
   };
   void finish(std::size_t worker, Outcome outcome, const LinearRelaxationStatistics& lp_delta) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -168,6 +170,7 @@ class SharedSearch {
     }
     in_flight_[worker].reset();
     --busy_;
+    if (outcome.graph) ++statistics_.boxes_as_graphs;
     statistics_.lp_solved += lp_delta.lp_solved;
     statistics_.infeasible_uncertified += lp_delta.infeasible_uncertified;
     statistics_.bounds_dropped += lp_delta.bounds_dropped;
@@ -409,6 +412,7 @@ class SearchWorker {
         try_certify(box);
         if (inside_certified(box)) return true;
       }
+      if (narrow_as_graph(box)) return true;
       if (relative_reduction(before, box, system_.original_count) < options_.min_reduction)
         return true;
     }
@@ -417,9 +421,40 @@ class SearchWorker {
 
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
   bool krawczyk_small_enough(const Box& box) const {
-    return krawczyk_.applies() && relative_width(box, system_.form_count) < options_.krawczyk_width;
+    return krawczyk_.contracts() &&
+           relative_width(box, system_.form_count) < options_.krawczyk_width;
   }
-  bool certifiable(const Box& box) const { return options_.certify && krawczyk_small_enough(box); }
+  bool certifiable(const Box& box) const {
+    return options_.certify && krawczyk_.applies() && krawczyk_small_enough(box);
+  }
+
+  // Under-determined systems: once K proves the solutions in the box a graph over some of its
+  // original variables (KrawczykOperator::certify_graph), LPs can add nothing K does not: K
+  // narrows the box, and splitting a parameter narrows K's image in turn. graph_parameters_
+  // names them then.
+  bool narrow_as_graph(Box& box) {
+    graph_parameters_.clear();
+    if (!options_.graph_boxes || krawczyk_.applies() || !krawczyk_small_enough(box)) return false;
+    const auto graph = krawczyk_.certify_graph(head(box, system_.form_count));
+    if (!graph) return false;
+    for (int j : graph->parameters)
+      if (static_cast<std::size_t>(j) >= system_.original_count) return false;
+    auto narrow = [&](const Box& image) {
+      if (image.is_empty()) return box.set_empty();
+      for (std::size_t i = 0; i < system_.form_count; ++i) box[i] = image[i];
+      system_.complete(box);
+    };
+    narrow(graph->image);
+    // K contracts quadratically around a graph: iterate while it pays.
+    for (int k = 0; k < 8 && !box.is_empty(); ++k) {
+      const double before = box.max_width(system_.original_count);
+      narrow(krawczyk_.apply(head(box, system_.form_count)).image);
+      if (box.is_empty() || !(box.max_width(system_.original_count) < 0.9 * before)) break;
+    }
+    if (!box.is_empty()) propagation_.contract(box);  // the inequalities
+    graph_parameters_ = graph->parameters;
+    return true;
+  }
 
   // A solution of the equations proven unique in its region; recorded if it also satisfies
   // the inequalities and lies in the domain.
@@ -449,16 +484,22 @@ class SearchWorker {
       try_certify(box);
       if (inside_certified(box)) return {};
     }
-    if (!shrink(box)) return {Outcome::kAbandoned, {}, {}};
-    if (box.is_empty() || inside_certified(box)) return {};
+    if (!narrow_as_graph(box) && !shrink(box)) return {Outcome::kAbandoned, {}, {}};
+    const bool graph = !graph_parameters_.empty();
+    if (box.is_empty() || inside_certified(box)) return {Outcome::kDiscarded, {}, {}, graph};
     if (box.max_width(system_.original_count) < options_.sigma)
-      return {Outcome::kSolution, head(box, system_.form_count), {}};
-    // The preferred variables first, all originals once those are narrower than sigma.
+      return {Outcome::kSolution, head(box, system_.form_count), {}, graph};
+    // A graph's widest parameter; otherwise the preferred variables first, all originals once
+    // those are narrower than sigma.
     int split = -1;
+    for (int j : graph_parameters_)
+      if (box[j].width() >= 1e-3 * options_.sigma &&
+          (split < 0 || box[j].width() > box[split].width()))
+        split = j;
     const std::size_t first = options_.split_first > 0
                                   ? std::min(options_.split_first, system_.original_count)
                                   : system_.original_count;
-    if (options_.split_by_smear) {
+    if (split < 0 && options_.split_by_smear) {
       split = krawczyk_.largest_smear(box, first);
       // A variable narrower than sigma cannot be the one to split (it would never end).
       if (split >= 0 && !(box[split].width() >= options_.sigma)) split = -1;
@@ -471,7 +512,7 @@ class SearchWorker {
     auto [left, right] = box.bisect(split);
     system_.complete(left);
     system_.complete(right);
-    return {Outcome::kSplit, std::move(left), std::move(right)};
+    return {Outcome::kSplit, std::move(left), std::move(right), graph};
   }
 
   const LiftedSystem& system_;
@@ -484,6 +525,7 @@ class SearchWorker {
   SharedSearch& shared_;
   const std::size_t index_;
   LinearRelaxationStatistics reported_;
+  std::vector<int> graph_parameters_;  // of the box in hand, when narrow_as_graph proved one
 };
 
 SharedSearch::SharedSearch(const LiftedSystem& system, const SolverOptions& options,

@@ -63,6 +63,9 @@ struct SolverOptions {
   // Split among the first `split_first` original variables while one of them is at least
   // sigma wide (0: among all), e.g. the object pose when the joints follow from it.
   std::size_t split_first = 0;
+  // Under-determined systems: boxes whose solutions K proves a graph over some of the original
+  // variables are narrowed by K and split along those, without LPs.
+  bool graph_boxes = true;
   // Merge touching uncertified solution boxes of a square system into one (a singular root).
   bool merge_uncertified = true;
   // Called now and then with the running statistics (progress display).
@@ -72,6 +75,7 @@ struct SolverOptions {
 struct SolverStatistics {
   long boxes_processed = 0;
   long boxes_split = 0;
+  long boxes_as_graphs = 0;  // narrowed by K alone, their solutions a proven graph (no LP)
   long open_boxes = 0;
   long solutions = 0;
   long lp_solved = 0;

@@ -1,6 +1,7 @@
 #include "allgrasp/solver/Krawczyk.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace allgrasp {
@@ -16,10 +17,12 @@ Box point_box(const std::vector<double>& y) {
 
 }  // namespace
 
-KrawczykOperator::KrawczykOperator(const PolynomialSystem& system) : variables_(system.size()) {
+KrawczykOperator::KrawczykOperator(const PolynomialSystem& system)
+    : variables_(system.size()), original_count_(system.original_count()) {
   for (const auto& c : system.constraints())
     if (c.relation == Relation::kEqual) equations_.push_back(c.polynomial);
   applies_ = equations_.size() == variables_ && variables_ > 0;
+  contracts_ = !equations_.empty() && equations_.size() <= variables_;
   derivative_.resize(equations_.size());
   for (std::size_t i = 0; i < equations_.size(); ++i)
     for (int j : equations_[i].variables())
@@ -42,35 +45,79 @@ KrawczykOperator::SparseJacobian KrawczykOperator::jacobian(const Box& box) cons
 }
 
 KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
-  Result result{box, false};
-  if (!applies_ || box.is_empty() || box.size() < variables_) return result;
-  const std::size_t n = variables_;
-  Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(n)));
-  for (std::size_t j = 0; j < n; ++j)
-    if (!X[j].is_bounded()) return result;
-  const std::vector<double> y = X.midpoint();
+  if (!contracts_ || box.is_empty() || box.size() < variables_) return {box, false, {}};
+  Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(variables_)));
+  for (std::size_t j = 0; j < variables_; ++j)
+    if (!X[j].is_bounded()) return {box, false, {}};
   const SparseJacobian J = jacobian(X);
+  Result result = apply_with(X, J, choose_parameters(X, J));
+  if (result.image.is_empty()) return result;
+  Box image = box;
+  for (std::size_t j = 0; j < variables_; ++j) image[j] = result.image[j];
+  result.image = std::move(image);
+  return result;
+}
+
+std::vector<int> KrawczykOperator::choose_parameters(const Box& X, const SparseJacobian& J) const {
+  const std::size_t m = equations_.size(), n = variables_;
+  if (m == n) return {};
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(static_cast<long>(m), static_cast<long>(n));
+  // Variables a normal form added (products of the originals) are never parameters: their
+  // columns, scaled far beyond the others, are the QR's first picks, and the parameters come
+  // from what remains of the original columns once those are projected out (Householder QR
+  // does not mind the scale).
+  for (std::size_t i = 0; i < m; ++i)
+    for (const auto& [j, d] : J[i])
+      A(static_cast<long>(i), j) =
+          d.mid() * X[j].width() * (static_cast<std::size_t>(j) < original_count_ ? 1 : 1e30);
+  if (!A.allFinite()) return {};
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  const auto& order = qr.colsPermutation().indices();
+  std::vector<int> parameters(order.data() + m, order.data() + n);
+  std::sort(parameters.begin(), parameters.end());
+  return parameters;
+}
+
+KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const SparseJacobian& J,
+                                                      std::vector<int> parameters) const {
+  const std::size_t m = equations_.size(), n = variables_;
+  Result result{X, false, std::move(parameters)};
+  if (result.parameters.size() != n - m) return result;
+  // position[j]: x_j's place among the dependent variables, -1 for a parameter.
+  std::vector<int> position(n, 0), dependent;
+  for (int j : result.parameters) position[static_cast<std::size_t>(j)] = -1;
+  for (std::size_t j = 0; j < n; ++j)
+    if (position[j] >= 0) {
+      position[j] = static_cast<int>(dependent.size());
+      dependent.push_back(static_cast<int>(j));
+    }
+  // The mean value form in every variable, parameters included (their columns of C J alone,
+  // with no identity): evaluating f over the parameters' intervals instead would lose the
+  // cancellation in C f, which makes K several times the box on curves of a grasp.
+  const std::vector<double> y = X.midpoint();
   const auto fy = evaluate(point_box(y));
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
-  for (std::size_t i = 0; i < n; ++i)
-    for (const auto& [j, d] : J[i]) M(static_cast<long>(i), j) = d.mid();
-  // Any preconditioner C keeps K(X) = y - C f(y) + (I - C J(X)) (X - y) valid; partial
-  // pivoting finds a good one at a fraction of full pivoting's cost (and J is sparse, so the
-  // product C J costs n times J's nonzeros, not n^3).
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(m), static_cast<long>(m));
+  for (std::size_t i = 0; i < m; ++i)
+    for (const auto& [j, d] : J[i])
+      if (position[static_cast<std::size_t>(j)] >= 0)
+        M(static_cast<long>(i), position[static_cast<std::size_t>(j)]) = d.mid();
+  // Any preconditioner C keeps K valid; partial pivoting finds a good one at a fraction of
+  // full pivoting's cost (and J is sparse, so the product C J costs m times J's nonzeros).
   const Eigen::MatrixXd C = Eigen::PartialPivLU<Eigen::MatrixXd>(M).inverse();
   if (!C.allFinite()) return result;
   std::vector<Interval> d(n), entry(n);
   for (std::size_t j = 0; j < n; ++j) d[j] = X[j] - Interval(y[j]);
   bool inside = true;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t a = 0; a < m; ++a) {
+    const auto i = static_cast<std::size_t>(dependent[a]);
     Interval k(y[i]);
-    for (std::size_t l = 0; l < n; ++l)
-      if (C(i, l) != 0) k -= Interval(C(i, l)) * fy[l];
-    // Row i of I - C J(X).
+    for (std::size_t l = 0; l < m; ++l)
+      if (C(a, l) != 0) k -= Interval(C(a, l)) * fy[l];
+    // Row a of [I - C J_Y(X), -C J_P(X)], over all variables.
     std::fill(entry.begin(), entry.end(), Interval(0.0));
     entry[i] = Interval(1.0);
-    for (std::size_t l = 0; l < n; ++l) {
-      const double c = C(i, l);
+    for (std::size_t l = 0; l < m; ++l) {
+      const double c = C(a, l);
       if (c == 0) continue;
       for (const auto& [j, jl] : J[l])
         if (!(jl.is_point() && jl.lo() == 0)) entry[j] -= Interval(c) * jl;
@@ -85,6 +132,32 @@ KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
   }
   result.unique = inside;
   return result;
+}
+
+std::optional<KrawczykOperator::Result> KrawczykOperator::certify_graph(const Box& box) const {
+  if (!contracts_ || applies_ || box.is_empty() || box.size() < variables_) return std::nullopt;
+  Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(variables_)));
+  for (std::size_t j = 0; j < variables_; ++j)
+    if (!X[j].is_bounded()) return std::nullopt;
+  std::vector<int> parameters = choose_parameters(X, jacobian(X));
+  if (parameters.size() != variables_ - equations_.size()) return std::nullopt;
+  Box grown = X;
+  for (std::size_t j = 0, p = 0; j < variables_; ++j) {
+    if (p < parameters.size() && parameters[p] == static_cast<int>(j)) {
+      ++p;
+      continue;
+    }
+    const double g = 0.5 * X[j].width() + 1e-12 * (1 + X[j].magnitude());
+    grown[j] = Interval(X[j].lo() - g, X[j].hi() + g);
+  }
+  Result r = apply_with(grown, jacobian(grown), std::move(parameters));
+  if (!r.unique) return std::nullopt;
+  // Every solution in the box lies in the grown box, so in K of it, and is the graph's.
+  Box image = box;
+  for (std::size_t j = 0; j < variables_; ++j) image[j] = intersect(X[j], r.image[j]);
+  if (image.is_empty()) image.set_empty();
+  r.image = std::move(image);
+  return r;
 }
 
 std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> x,

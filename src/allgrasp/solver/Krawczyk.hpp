@@ -2,6 +2,14 @@
 // uniqueness test, see Neumaier, "Interval methods for systems of equations", 1990):
 //   K(X) = y - C f(y) + (I - C J(X)) (X - y),  y = mid X,  C ~ (mid J(X))^-1.
 // Every solution in X lies in K(X); if K(X) lies in the interior of X, X holds exactly one.
+// With fewer equations than variables (a solution curve or surface) K acts on as many
+// "dependent" variables as there are equations, the others (the parameters) entering as
+// intervals: for X = P x Y with midpoint (p, y), every solution (q, x) in X has x in
+//   K(X) = y - C f(p, y) - C J_P(X) (P - p) + (I - C J_Y(X)) (Y - y),
+// by the mean value theorem; if K(X) lies in the interior of Y, then for every q in P exactly
+// one x in Y solves the equations (Y's mean value form for each fixed q): the solutions in X
+// form the graph of a function of the parameters (the parametric Krawczyk test; Neumaier,
+// "Interval methods for systems of equations", 1990, section 5.1).
 #pragma once
 
 #include <optional>
@@ -19,14 +27,29 @@ class KrawczykOperator {
   explicit KrawczykOperator(const PolynomialSystem& system);
 
   bool applies() const { return applies_; }
+  // At least one equation and no more than variables: apply() contracts.
+  bool contracts() const { return contracts_; }
   std::size_t size() const { return variables_; }
 
   struct Result {
-    Box image;            // X intersected with K(X); empty when X holds no solution
-    bool unique = false;  // K(X) in the interior of X: exactly one solution in X
+    Box image;  // X with its dependent variables intersected with K(X); empty: no solution
+    // K(X) in the interior of X (of Y): exactly one solution in X (one for each parameter
+    // value in P).
+    bool unique = false;
+    std::vector<int> parameters;  // none for a square system
   };
-  // `box` over the system's variables.
+  // `box` over the system's variables. An under-determined system's parameters are those whose
+  // columns of the midpoint Jacobian, scaled by the variables' widths, a column-pivoted QR
+  // takes last: the dependent columns then span the most volume, which keeps C J_Y near I and
+  // each dependent variable's change with the parameters small against its width.
   Result apply(const Box& box) const;
+
+  // Under-determined systems: K over the box with its dependent variables grown by half their
+  // width on each side, so that the test can succeed on a box narrowed tightly around the solution
+  // set. When it succeeds, the solutions in the box are the graph of a function of the
+  // parameters, and the result's image is the box with the dependent variables narrowed to
+  // K; otherwise nothing.
+  std::optional<Result> certify_graph(const Box& box) const;
 
   // Newton's method in floating point from `start`; the approximate solution, if it
   // converged (residual small and steps shrinking).
@@ -54,13 +77,18 @@ class KrawczykOperator {
  private:
   // Applies K to an enclosure of the root until it stops shrinking.
   Box tighten(Box enclosure) const;
+  // K over X (the system's variables only) with the given parameters (sorted; none: square).
+  using SparseJacobian = std::vector<std::vector<std::pair<int, Interval>>>;
+  Result apply_with(const Box& X, const SparseJacobian& J, std::vector<int> parameters) const;
+  std::vector<int> choose_parameters(const Box& X, const SparseJacobian& J) const;
   std::vector<Interval> evaluate(const Box& box) const;
   // Row i: (variable, enclosure of d f_i / d x_variable over the box) for its variables.
-  using SparseJacobian = std::vector<std::vector<std::pair<int, Interval>>>;
   SparseJacobian jacobian(const Box& box) const;
 
   std::size_t variables_ = 0;
+  std::size_t original_count_ = 0;  // the parameters are chosen among these
   bool applies_ = false;
+  bool contracts_ = false;
   std::vector<Polynomial> equations_;
   // derivative_[i] lists (j, d f_i / d x_j) for the variables f_i depends on.
   std::vector<std::vector<std::pair<int, Polynomial>>> derivative_;

@@ -29,6 +29,17 @@ double EquationProjector::residual(const std::vector<double>& point) const {
   return r;
 }
 
+bool EquationProjector::regular(const std::vector<double>& point) const {
+  const long m = static_cast<long>(equations_.size()), n = static_cast<long>(variables_);
+  if (m == 0 || m > n || point.size() < variables_) return false;
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, n);
+  for (long i = 0; i < m; ++i)
+    for (const auto& [j, d] : derivatives_[i]) jacobian(i, j) = d.evaluate(point).mid();
+  if (!jacobian.allFinite()) return false;
+  const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(jacobian).singularValues();
+  return sv[0] > 0 && sv[m - 1] > 1e-8 * sv[0];
+}
+
 bool EquationProjector::admissible(const std::vector<double>& point, double tolerance) const {
   for (std::size_t i = 0; i < point.size() && i < domain_.size(); ++i)
     if (!(point[i] >= domain_[i].lo() - tolerance && point[i] <= domain_[i].hi() + tolerance))
@@ -425,8 +436,26 @@ SolutionAnalysis analyse_solutions(const PolynomialSystem& system, const std::ve
   analysis.component_of.assign(boxes.size(), -1);
   for (std::size_t c = 0; c < analysis.components.size(); ++c)
     for (int b : analysis.components[c].boxes) analysis.component_of[b] = static_cast<int>(c);
-  if (!trace_curves) return analysis;
   const EquationProjector projector(system);
+  // A component too small for its shape to show (a short piece of a curve, cut off by the
+  // domain or by a joint limit, looks like a cluster around a root) is no point when the
+  // equations are regular at a solution in it: there the solutions form a manifold of
+  // dimension variables - equations.
+  const std::size_t dimension = projector.variables() - projector.equations();
+  if (projector.equations() > 0 && projector.equations() < projector.variables())
+    for (auto& component : analysis.components) {
+      if (component.kind != ComponentKind::kPoint) continue;
+      for (int b : component.boxes) {
+        const auto solution = projector.project(boxes[b].midpoint());
+        if (!solution.converged || !boxes[b].contains(solution.point) ||
+            !projector.regular(solution.point))
+          continue;
+        component.local_dimension = static_cast<int>(std::min<std::size_t>(dimension, 2));
+        component.kind = dimension == 1 ? ComponentKind::kCurve : ComponentKind::kSurface;
+        break;
+      }
+    }
+  if (!trace_curves) return analysis;
   for (std::size_t c = 0; c < analysis.components.size(); ++c)
     if (analysis.components[c].kind == ComponentKind::kCurve)
       analysis.paths[c] = trace_curve(projector, boxes, graph, analysis.components[c], spacing);

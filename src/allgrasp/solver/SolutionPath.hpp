@@ -33,6 +33,11 @@ class EquationProjector {
                         int most_steps = 30) const;
   // Largest |equation| at the point (midpoints of the interval coefficients).
   double residual(const std::vector<double>& point) const;
+  // The equations' Jacobian at the point has full row rank (its smallest singular value above
+  // 1e-8 of its largest): by the implicit function theorem the solutions near a solution there
+  // form a manifold of dimension variables() - equations(), so it is not an isolated point.
+  bool regular(const std::vector<double>& point) const;
+  std::size_t equations() const { return equations_.size(); }
   // The point satisfies the system's inequalities (joint limits, say) and lies in its domain,
   // each to within `tolerance`.
   bool admissible(const std::vector<double>& point, double tolerance = 1e-12) const;
