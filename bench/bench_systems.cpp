@@ -4,7 +4,7 @@
 // come from a line "// expected-solutions: N" in the file, or from --expect NAME=N.
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
-//                 [--no-objective-bases] [--min-reduction R]
+//                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
 //                 [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool split_by_smear = false;
   bool objective_bases = true;
+  bool graph_boxes = true;
+  double sigma = allgrasp::SolverOptions{}.sigma;
   double min_reduction = allgrasp::SolverOptions{}.min_reduction;
   double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
   std::map<std::string, std::string> expected;
@@ -54,6 +56,10 @@ int main(int argc, char** argv) {
       min_reduction = std::stod(argv[++i]);
     } else if (a == "--no-objective-bases") {
       objective_bases = false;
+    } else if (a == "--no-graph-boxes") {
+      graph_boxes = false;
+    } else if (a == "--sigma" && i + 1 < argc) {
+      sigma = std::stod(argv[++i]);
     } else if (a == "--lp-productive" && i + 1 < argc) {
       lp_productive = std::stod(argv[++i]);
     } else if (a == "--time-limit" && i + 1 < argc) {
@@ -71,8 +77,8 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(files.begin(), files.end());
-  std::printf("%-28s %8s %6s %9s %9s %9s %7s %9s %9s\n", "system", "expected", "found", "certified",
-              "status", "boxes", "LPs", "LPs/box", "seconds");
+  std::printf("%-28s %8s %6s %9s %9s %9s %7s %9s %9s %9s\n", "system", "expected", "found",
+              "certified", "status", "boxes", "graphs", "LPs", "LPs/box", "seconds");
   for (const auto& file : files) {
     const std::string name = file.filename().string();
     const std::string want = expected.count(name) ? expected[name] : expected_in_file(file);
@@ -86,14 +92,16 @@ int main(int argc, char** argv) {
       options.relaxation_productive_fraction = lp_productive;
       options.relaxation_objective_bases = objective_bases;
       options.min_reduction = min_reduction;
+      options.sigma = sigma;
+      options.graph_boxes = graph_boxes;
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });
       const auto& st = r.statistics;
-      std::printf("%-28s %8s %6zu %9ld %9s %9ld %7ld %9.1f %9.3f\n", name.c_str(), want.c_str(),
-                  r.solutions.size(), certified,
+      std::printf("%-28s %8s %6zu %9ld %9s %9ld %7ld %9ld %9.1f %9.3f\n", name.c_str(),
+                  want.c_str(), r.solutions.size(), certified,
                   r.status == SolveStatus::kComplete ? "complete" : "stopped", st.boxes_processed,
-                  st.lp_solved,
+                  st.boxes_as_graphs, st.lp_solved,
                   st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0, st.seconds);
     } catch (const InputError& e) {
       std::printf("%-28s %8s  refused: %s\n", name.c_str(), want.c_str(), e.what());

@@ -174,5 +174,35 @@ TEST(KrawczykGraph, SearchCoversTheCircleWithFewLps) {
       << result[1].statistics.lp_solved << " LPs against " << result[0].statistics.lp_solved;
 }
 
+// Viviani's curve (bench/curves/viviani-curve.mbx) crosses itself at (2, 0, 0), where no box
+// is a graph: the cover must still hold every point of its parametrisation, around the
+// crossing too.
+TEST(KrawczykGraph, SearchCoversVivianisCurveThroughItsCrossing) {
+  PolynomialSystem s;
+  for (const char* name : {"x", "y", "z"})
+    s.add_variable({name, Interval(-3, 3), VariableRole::kOriginal});
+  const auto x = Polynomial::variable(0), y = Polynomial::variable(1), z = Polynomial::variable(2);
+  const Polynomial one(Interval(1.0));
+  s.add_constraint({x * x + y * y + z * z - Polynomial(Interval(4.0)), Relation::kEqual, 0});
+  s.add_constraint({(x - one) * (x - one) + y * y - one, Relation::kEqual, 0});
+  SolverOptions options;
+  options.sigma = 0.01;
+  const SolveResult r = test::solve_system(s, options);
+  ASSERT_EQ(r.status, SolveStatus::kComplete);
+  EXPECT_GT(r.statistics.boxes_as_graphs, 0);
+  for (int k = 0; k < 4000; ++k) {
+    // x = 1 + cos t, y = sin t, z = 2 sin(t / 2) for t in [0, 4 pi).
+    const double t = 4 * std::numbers::pi * k / 4000;
+    const double p[3] = {1 + std::cos(t), std::sin(t), 2 * std::sin(t / 2)};
+    const bool covered = std::any_of(r.solutions.begin(), r.solutions.end(), [&](auto& b) {
+      for (int i = 0; i < 3; ++i)
+        if (!Interval(b.box[i].lo() - 1e-12, b.box[i].hi() + 1e-12).contains(p[i])) return false;
+      return true;
+    });
+    ASSERT_TRUE(covered) << "t = " << t << ": (" << p[0] << ", " << p[1] << ", " << p[2]
+                         << ") in no box";
+  }
+}
+
 }  // namespace
 }  // namespace allgrasp

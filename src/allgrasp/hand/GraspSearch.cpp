@@ -21,6 +21,9 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // Newton reaches grasp solutions from wide boxes: try Krawczyk on every box.
   options.krawczyk_width = INFINITY;
   options.split_by_smear = true;
+  // Curves and surfaces: the widest variable. MA-I grasp-curve, two threads, one after the
+  // other: 57.7 s (239 boxes) against 71.9 s (271) by smear.
+  if (formulation.expected_dimension > 0) options.split_by_smear = false;
   // MA-I grasp-points, one thread: 299 s against 376 s from the slack basis.
   options.warm_start_relaxation = true;
   // After a box's first LP pass, only the LPs that narrowed their bound by 1% of its width
