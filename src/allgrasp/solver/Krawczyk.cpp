@@ -44,11 +44,18 @@ KrawczykOperator::SparseJacobian KrawczykOperator::jacobian(const Box& box) cons
   return J;
 }
 
-KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
-  if (!contracts_ || box.is_empty() || box.size() < variables_) return {box, false, {}};
+std::optional<Box> KrawczykOperator::system_variables(const Box& box) const {
+  if (!contracts_ || box.is_empty() || box.size() < variables_) return std::nullopt;
   Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(variables_)));
   for (std::size_t j = 0; j < variables_; ++j)
-    if (!X[j].is_bounded()) return {box, false, {}};
+    if (!X[j].is_bounded()) return std::nullopt;
+  return X;
+}
+
+KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
+  const auto head = system_variables(box);
+  if (!head) return {box, false, {}};
+  const Box& X = *head;
   const SparseJacobian J = jacobian(X);
   Result result = apply_with(X, J, choose_parameters(X, J));
   if (result.image.is_empty()) return result;
@@ -135,10 +142,9 @@ KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const Sparse
 }
 
 std::optional<KrawczykOperator::Result> KrawczykOperator::certify_graph(const Box& box) const {
-  if (!contracts_ || applies_ || box.is_empty() || box.size() < variables_) return std::nullopt;
-  Box X(std::vector<Interval>(box.begin(), box.begin() + static_cast<long>(variables_)));
-  for (std::size_t j = 0; j < variables_; ++j)
-    if (!X[j].is_bounded()) return std::nullopt;
+  const auto head = system_variables(box);
+  if (applies_ || !head) return std::nullopt;
+  const Box& X = *head;
   std::vector<int> parameters = choose_parameters(X, jacobian(X));
   if (parameters.size() != variables_ - equations_.size()) return std::nullopt;
   Box grown = X;

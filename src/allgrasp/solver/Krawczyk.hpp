@@ -75,6 +75,9 @@ class KrawczykOperator {
   int largest_smear(const Box& box, std::size_t count) const;
 
  private:
+  // The box's first size() variables, when K can act on them (contracts(), none empty or
+  // unbounded).
+  std::optional<Box> system_variables(const Box& box) const;
   // Applies K to an enclosure of the root until it stops shrinking.
   Box tighten(Box enclosure) const;
   // K over X (the system's variables only) with the given parameters (sorted; none: square).

@@ -10,6 +10,22 @@
 
 namespace allgrasp {
 
+namespace {
+
+// The equations' Jacobian at x (midpoints of the interval coefficients) in the first rows of a
+// rows x variables matrix, the rest zero.
+Eigen::MatrixXd jacobian_rows(
+    const std::vector<std::vector<std::pair<int, Polynomial>>>& derivatives,
+    const std::vector<double>& x, long rows, long variables) {
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, variables);
+  for (std::size_t i = 0; i < derivatives.size(); ++i)
+    for (const auto& [j, d] : derivatives[i])
+      jacobian(static_cast<long>(i), j) = d.evaluate(x).mid();
+  return jacobian;
+}
+
+}  // namespace
+
 EquationProjector::EquationProjector(const PolynomialSystem& system)
     : domain_(system.domain()), variables_(system.size()) {
   for (const auto& c : system.constraints())
@@ -32,9 +48,7 @@ double EquationProjector::residual(const std::vector<double>& point) const {
 bool EquationProjector::regular(const std::vector<double>& point) const {
   const long m = static_cast<long>(equations_.size()), n = static_cast<long>(variables_);
   if (m == 0 || m > n || point.size() < variables_) return false;
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(m, n);
-  for (long i = 0; i < m; ++i)
-    for (const auto& [j, d] : derivatives_[i]) jacobian(i, j) = d.evaluate(point).mid();
+  const Eigen::MatrixXd jacobian = jacobian_rows(derivatives_, point, m, n);
   if (!jacobian.allFinite()) return false;
   const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(jacobian).singularValues();
   return sv[0] > 0 && sv[m - 1] > 1e-8 * sv[0];
@@ -79,11 +93,8 @@ EquationProjector::Result EquationProjector::newton(std::vector<double> x,
   double r = residual(x);
   for (int step = 0; step < most_steps && r > 1e-14 && m > 0; ++step) {
     Eigen::VectorXd f(rows);
-    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(rows, n);
-    for (long i = 0; i < m; ++i) {
-      f[i] = equations_[i].evaluate(x).mid();
-      for (const auto& [j, d] : derivatives_[i]) jacobian(i, j) = d.evaluate(x).mid();
-    }
+    Eigen::MatrixXd jacobian = jacobian_rows(derivatives_, x, rows, n);
+    for (long i = 0; i < m; ++i) f[i] = equations_[i].evaluate(x).mid();
     if (plane) {
       double offset = 0;
       for (long j = 0; j < n; ++j) offset += across[j] * (x[j] - start[j]);
