@@ -109,27 +109,71 @@ KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const Sparse
       if (position[static_cast<std::size_t>(j)] >= 0)
         M(static_cast<long>(i), position[static_cast<std::size_t>(j)]) = d.mid();
   // Any preconditioner C keeps K valid; partial pivoting finds a good one at a fraction of
-  // full pivoting's cost (and J is sparse, so the product C J costs m times J's nonzeros).
+  // full pivoting's cost.
   const Eigen::MatrixXd C = Eigen::PartialPivLU<Eigen::MatrixXd>(M).inverse();
   if (!C.allFinite()) return result;
-  std::vector<Interval> d(n), entry(n);
-  for (std::size_t j = 0; j < n; ++j) d[j] = X[j] - Interval(y[j]);
+
+  // K in midpoint-radius arithmetic (Rump, "Fast and parallel interval arithmetic", BIT 39,
+  // 1999): every interval is a centre and a radius, products of a point matrix with them are
+  // floating-point matrix products, and each rounding error is bounded by gamma_N times the
+  // product of the magnitudes (Higham, "Accuracy and stability of numerical algorithms",
+  // section 3.1) and added to the radius. Interval for interval, this encloses what the
+  // entrywise outward-rounded products enclose, at the cost of a few sparse products in
+  // place of m times J's nonzeros interval multiplications (most of a grasp's shrink pass).
+  const auto ml = static_cast<long>(m), nl = static_cast<long>(n);
+  const double u = 0x1p-53;
+  // gamma_N with N above any length of a sum here, doubled for the few roundings of each
+  // bound's own assembly; and an absolute term for underflow.
+  const double gamma = 4.0 * static_cast<double>(std::max(m, n) + 4) * u;
+  const double tiny = static_cast<double>(std::max(m, n) + 4) * 0x1p-1073;
+  auto up = [&](double x) { return std::nextafter(x * (1 + gamma) + tiny, HUGE_VAL); };
+  // Centre and radius of an interval, the radius rounded up unless it is exactly 0 (c - lo
+  // rounds to 0 only when c = lo: a point stays a point).
+  auto centre_radius = [](const Interval& x, double& c, double& r) {
+    c = x.mid();
+    r = std::max(c - x.lo(), x.hi() - c);
+    if (r != 0) r = std::nextafter(r, HUGE_VAL);
+  };
+  // C J = C mid J +- (|C| rad J + gamma |C| |mid J|), J sparse: column by column.
+  const Eigen::MatrixXd Cabs = C.cwiseAbs();
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(ml, nl), R = Eigen::MatrixXd::Zero(ml, nl);
+  for (std::size_t l = 0; l < m; ++l)
+    for (const auto& [j, jl] : J[l]) {
+      if (jl.is_point() && jl.lo() == 0) continue;
+      double c, r;
+      centre_radius(jl, c, r);
+      if (!std::isfinite(c) || !std::isfinite(r)) return result;
+      const auto col = static_cast<long>(l);
+      P.col(j) += c * C.col(col);
+      R.col(j) += (r + gamma * std::fabs(c)) * Cabs.col(col);
+    }
+  // E = [I - C J_Y, -C J_P] (the identity in each dependent variable's own column).
+  Eigen::MatrixXd E = -P;
+  for (std::size_t a = 0; a < m; ++a) E(static_cast<long>(a), dependent[a]) += 1.0;
+  const Eigen::MatrixXd Eabs = E.cwiseAbs();
+  Eigen::MatrixXd Erad = R.unaryExpr(up) + u * Eabs;
+  Erad = Erad.unaryExpr(up);
+  // d = X - y and f(y), as centres and radii.
+  Eigen::VectorXd dc(nl), dr(nl), fc(ml), fr(ml);
+  for (std::size_t j = 0; j < n; ++j)
+    centre_radius(X[j] - Interval(y[j]), dc(static_cast<long>(j)), dr(static_cast<long>(j)));
+  for (std::size_t l = 0; l < m; ++l)
+    centre_radius(fy[l], fc(static_cast<long>(l)), fr(static_cast<long>(l)));
+  if (!dc.allFinite() || !dr.allFinite() || !fc.allFinite() || !fr.allFinite()) return result;
+  // K = y - C f(y) + E d: centres by floating point, radii (mid-rad product of E and d:
+  // |Ec| dr + Er (|dc| + dr)) plus gamma times each product's magnitude.
+  const Eigen::VectorXd cf = C * fc, ed = E * dc;
+  const Eigen::VectorXd radius = Cabs * (fr + gamma * fc.cwiseAbs()) +
+                                 Eabs * (dr + gamma * dc.cwiseAbs()) + Erad * (dc.cwiseAbs() + dr);
   bool inside = true;
   for (std::size_t a = 0; a < m; ++a) {
     const auto i = static_cast<std::size_t>(dependent[a]);
-    Interval k(y[i]);
-    for (std::size_t l = 0; l < m; ++l)
-      if (C(a, l) != 0) k -= Interval(C(a, l)) * fy[l];
-    // Row a of [I - C J_Y(X), -C J_P(X)], over all variables.
-    std::fill(entry.begin(), entry.end(), Interval(0.0));
-    entry[i] = Interval(1.0);
-    for (std::size_t l = 0; l < m; ++l) {
-      const double c = C(a, l);
-      if (c == 0) continue;
-      for (const auto& [j, jl] : J[l])
-        if (!(jl.is_point() && jl.lo() == 0)) entry[j] -= Interval(c) * jl;
-    }
-    for (std::size_t j = 0; j < n; ++j) k += entry[j] * d[j];
+    const auto al = static_cast<long>(a);
+    const double centre = y[i] - cf(al) + ed(al);
+    const double r = up(up(radius(al)) + gamma * (std::fabs(y[i]) + std::fabs(cf(al)) +
+                                                  std::fabs(ed(al)) + std::fabs(centre)));
+    if (!std::isfinite(centre) || !std::isfinite(r)) return result;
+    const Interval k(std::nextafter(centre - r, -HUGE_VAL), std::nextafter(centre + r, HUGE_VAL));
     if (!X[i].interior_contains(k)) inside = false;
     result.image[i] = intersect(X[i], k);
     if (result.image[i].is_empty()) {
