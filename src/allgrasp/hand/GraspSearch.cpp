@@ -18,6 +18,12 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // 361 against 359; kept because the joints follow from the pose, so its width is what the
   // contractor needs reduced.)
   options.split_first = 9;
+  // ... down to a tenth of sigma: the joints move several times as far as the pose (MA-I
+  // grasp-4contacts: joints 0.45-0.6 wide in boxes whose pose is 0.06-0.08 wide), so a box
+  // whose pose is just under sigma is far from a solution box, and splitting a joint instead
+  // leaves the LPs to narrow the pose. MA-I grasp-curve, two threads, one after the other:
+  // 46.2 s (205 boxes) against 57.8 s (235); grasp-points the same (23 boxes, 5.9 s).
+  options.split_first_fraction = 0.1;
   // Newton reaches grasp solutions from wide boxes: try Krawczyk on every box.
   options.krawczyk_width = INFINITY;
   options.split_by_smear = true;

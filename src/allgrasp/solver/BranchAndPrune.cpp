@@ -506,7 +506,7 @@ class SearchWorker {
     }
     if (split < 0) {
       split = static_cast<int>(box.widest(first));
-      if (!(box[split].width() >= options_.sigma))
+      if (!(box[split].width() >= options_.split_first_fraction * options_.sigma))
         split = static_cast<int>(box.widest(system_.original_count));
     }
     auto [left, right] = box.bisect(split);

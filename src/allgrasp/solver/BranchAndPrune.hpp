@@ -61,8 +61,10 @@ struct SolverOptions {
   // kinematics over the object pose).
   std::function<std::unique_ptr<Contractor>()> problem_contractor;
   // Split among the first `split_first` original variables while one of them is at least
-  // sigma wide (0: among all), e.g. the object pose when the joints follow from it.
+  // split_first_fraction times sigma wide (split_first 0: among all), e.g. the object pose
+  // when the joints follow from it (and move several times as far).
   std::size_t split_first = 0;
+  double split_first_fraction = 1;
   // Under-determined systems: boxes whose solutions K proves a graph over some of the original
   // variables are narrowed by K and split along those, without LPs.
   bool graph_boxes = true;

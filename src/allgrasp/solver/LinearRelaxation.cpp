@@ -118,6 +118,30 @@ void LinearRelaxationContractor::contract(Box& box) {
     const Interval activity = row.allowed - row.constant;
     row_lo[i] = lp_bound(activity.lo());
     row_hi[i] = lp_bound(activity.hi());
+    // Both sides finite: a side the row does not have becomes the activity's range over the
+    // box, widened so that it never binds. Every slack is then boxed, so the dual simplex
+    // can start dual feasible from any basis by moving nonbasic columns to their other bound,
+    // where a one-sided slack made CLP add its fake bounds and finish with primal simplex
+    // (in the MA-I grasp search 49% of the time was ClpSimplexPrimal under ClpSimplex::dual,
+    // 0.2% after). Measured one thread, two runs each way, one after the other: MA-I
+    // grasp-points 10.8 and 10.9 s against 11.9 and 11.6 s (23 boxes); Dietmaier's platform,
+    // Kin1 and the MA-I curve within the noise. The LP is not the rigorous object: bounds and
+    // infeasibility come from `rows` (SafeBound), where a multiplier on a missing side is
+    // dropped.
+    double lo = 0, hi = 0, scale = 0;
+    for (std::size_t t = 0; t < index.size(); ++t) {
+      const double a = value[t], l = box[index[t]].lo(), h = box[index[t]].hi();
+      lo += std::min(a * l, a * h);
+      hi += std::max(a * l, a * h);
+      scale += std::fabs(a) * std::max(std::fabs(l), std::fabs(h));
+    }
+    const double margin = 1e-6 * (1 + scale);
+    // (A row that cannot hold over the box keeps its own sides: its LP is infeasible then,
+    // with a Farkas ray to check, rather than malformed.)
+    if (std::max(row_lo[i], lo - margin) <= std::min(row_hi[i], hi + margin)) {
+      row_lo[i] = std::max(row_lo[i], lo - margin);
+      row_hi[i] = std::min(row_hi[i], hi + margin);
+    }
   }
   std::vector<double> col_lo(n), col_hi(n), objective(n, 0.0);
   for (int j = 0; j < n; ++j) {
