@@ -1,15 +1,13 @@
 // Krawczyk's operator in midpoint-radius arithmetic (KrawczykOperator::apply) keeps every
 // solution in the box: on random square and under-determined systems built around a known
 // point, boxes wide enough that K only narrows them (most are not certified), and the
-// solutions in each box found by Newton's method from random points of it. A radius that left
-// out one of K's error terms (the Jacobian's spread, the rounding of C f(y)) cuts such
-// solutions off near the boundary of the image.
+// solutions in each box found by Newton's method from random points of it. A radius without the
+// Jacobian's spread cuts such solutions off near the boundary of the image (terms at rounding
+// level, such as that of C f(y), are below what solutions found in floating point can show).
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <vector>
 
 #include "allgrasp/solver/Krawczyk.hpp"
@@ -19,30 +17,6 @@ namespace allgrasp {
 namespace {
 
 using test::Rng;
-
-// Newton's method on the dependent variables with the parameters held at their values in `x`.
-std::optional<std::vector<double>> solve_dependent(const PolynomialSystem& system,
-                                                   std::vector<double> x,
-                                                   const std::vector<int>& dependent) {
-  std::vector<const Polynomial*> equations;
-  for (const auto& c : system.constraints())
-    if (c.relation == Relation::kEqual) equations.push_back(&c.polynomial);
-  const auto m = static_cast<long>(equations.size());
-  for (int it = 0; it < 50; ++it) {
-    Eigen::MatrixXd J(m, m);
-    Eigen::VectorXd f(m);
-    for (long i = 0; i < m; ++i) {
-      f[i] = equations[i]->evaluate(x).mid();
-      for (long a = 0; a < m; ++a)
-        J(i, a) = derivative(*equations[i], dependent[a]).evaluate(x).mid();
-    }
-    const Eigen::VectorXd step = J.fullPivLu().solve(f);
-    if (!step.allFinite()) return std::nullopt;
-    for (long a = 0; a < m; ++a) x[dependent[a]] -= step[a];
-    if (step.lpNorm<Eigen::Infinity>() < 1e-14) return x;
-  }
-  return std::nullopt;
-}
 
 TEST(KrawczykEnclosure, ImageKeepsEverySolutionInTheBox) {
   Rng rng(2026);
@@ -66,16 +40,12 @@ TEST(KrawczykEnclosure, ImageKeepsEverySolutionInTheBox) {
       const auto result = op.apply(box);
       if (!result.image.is_empty() && result.image.max_width() < 0.999 * box.max_width())
         ++narrowed;
-      std::vector<int> dependent;
-      for (int j = 0; j < o.variables; ++j)
-        if (std::find(result.parameters.begin(), result.parameters.end(), j) ==
-            result.parameters.end())
-          dependent.push_back(j);
+      const std::vector<int> dependent = test::dependent_variables(o.variables, result.parameters);
       for (int trial = 0; trial < 30; ++trial) {
         std::vector<double> x(planted.point.size());
         for (std::size_t j = 0; j < x.size(); ++j)
           x[j] = test::uniform(rng, box[j].lo(), box[j].hi());
-        const auto solution = solve_dependent(planted.system, x, dependent);
+        const auto solution = test::solve_for_dependent(planted.system, x, dependent, 50, 1e-14);
         if (!solution || !box.contains(*solution)) continue;
         ++solutions;
         ASSERT_FALSE(result.image.is_empty()) << k << ": K emptied a box holding a solution";

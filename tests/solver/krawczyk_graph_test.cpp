@@ -4,8 +4,6 @@
 // branches, a crossing) are never certified.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -112,28 +110,11 @@ TEST(KrawczykGraph, PlantedCurvesAndSurfacesKeepTheirPoints) {
       for (int trial = 0; trial < 20; ++trial) {
         std::vector<double> x = planted.point;
         for (int j : graph->parameters) x[j] = test::uniform(rng, box[j].lo(), box[j].hi());
-        std::vector<int> dependent;
-        for (int j = 0; j < o.variables; ++j)
-          if (std::find(graph->parameters.begin(), graph->parameters.end(), j) ==
-              graph->parameters.end())
-            dependent.push_back(j);
-        bool converged = false;
-        for (int it = 0; it < 40 && !converged; ++it) {
-          Eigen::MatrixXd J(o.equations, o.equations);
-          Eigen::VectorXd f(o.equations);
-          int row = 0;
-          for (const auto& c : planted.system.constraints()) {
-            if (c.relation != Relation::kEqual) continue;
-            f[row] = c.polynomial.evaluate(x).mid();
-            for (int a = 0; a < o.equations; ++a)
-              J(row, a) = derivative(c.polynomial, dependent[a]).evaluate(x).mid();
-            ++row;
-          }
-          const Eigen::VectorXd step = J.partialPivLu().solve(f);
-          for (int a = 0; a < o.equations; ++a) x[dependent[a]] -= step[a];
-          converged = step.lpNorm<Eigen::Infinity>() < 1e-13;
-        }
-        if (!converged || !box.contains(x)) continue;
+        const std::vector<int> dependent =
+            test::dependent_variables(o.variables, graph->parameters);
+        const auto solution = test::solve_for_dependent(planted.system, x, dependent, 40, 1e-13);
+        if (!solution || !box.contains(*solution)) continue;
+        x = *solution;
         for (int j : dependent) {
           const Interval near(graph->image[j].lo() - 1e-12, graph->image[j].hi() + 1e-12);
           EXPECT_TRUE(near.contains(x[j])) << k << ": a solution outside the narrowed box";

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -180,6 +182,42 @@ inline bool result_contains(const SolveResult& result, const std::vector<double>
     for (const auto& b : result.open_boxes)
       if (head_contains(b, point)) return true;
   return false;
+}
+
+// The variables of [0, count) that are not among `parameters`, in order.
+inline std::vector<int> dependent_variables(int count, const std::vector<int>& parameters) {
+  std::vector<int> dependent;
+  for (int j = 0; j < count; ++j)
+    if (std::find(parameters.begin(), parameters.end(), j) == parameters.end())
+      dependent.push_back(j);
+  return dependent;
+}
+
+// Newton's method on the equations of `system` in the `dependent` variables (as many as there
+// are equations), the others held at their values in `x`: the point once a step is below
+// `tolerance`, nothing when it does not converge in `iterations`.
+inline std::optional<std::vector<double>> solve_for_dependent(const PolynomialSystem& system,
+                                                              std::vector<double> x,
+                                                              const std::vector<int>& dependent,
+                                                              int iterations, double tolerance) {
+  std::vector<const Polynomial*> equations;
+  for (const auto& c : system.constraints())
+    if (c.relation == Relation::kEqual) equations.push_back(&c.polynomial);
+  const auto m = static_cast<long>(equations.size());
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::MatrixXd J(m, m);
+    Eigen::VectorXd f(m);
+    for (long i = 0; i < m; ++i) {
+      f[i] = equations[i]->evaluate(x).mid();
+      for (long a = 0; a < m; ++a)
+        J(i, a) = derivative(*equations[i], dependent[a]).evaluate(x).mid();
+    }
+    const Eigen::VectorXd step = J.fullPivLu().solve(f);
+    if (!step.allFinite()) return std::nullopt;
+    for (long a = 0; a < m; ++a) x[dependent[a]] -= step[a];
+    if (step.lpNorm<Eigen::Infinity>() < tolerance) return x;
+  }
+  return std::nullopt;
 }
 
 }  // namespace allgrasp::test

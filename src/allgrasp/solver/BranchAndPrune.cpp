@@ -399,13 +399,7 @@ class SearchWorker {
         if (box.is_empty()) return true;
       }
       if (krawczyk_small_enough(box)) {
-        const auto k = krawczyk_.apply(head(box, system_.form_count));
-        if (k.image.is_empty()) {
-          box.set_empty();
-          return true;
-        }
-        for (std::size_t i = 0; i < system_.form_count; ++i) box[i] = k.image[i];
-        system_.complete(box);
+        narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
         if (box.is_empty()) return true;
       }
       if (certifiable(box)) {
@@ -417,6 +411,14 @@ class SearchWorker {
         return true;
     }
     return true;
+  }
+
+  // The box's system variables replaced by K's image of them (empty: no solution), the
+  // auxiliaries recomputed from them.
+  void narrow_to(Box& box, const Box& image) const {
+    if (image.is_empty()) return box.set_empty();
+    for (std::size_t i = 0; i < system_.form_count; ++i) box[i] = image[i];
+    system_.complete(box);
   }
 
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
@@ -439,16 +441,11 @@ class SearchWorker {
     if (!graph) return false;
     for (int j : graph->parameters)
       if (static_cast<std::size_t>(j) >= system_.original_count) return false;
-    auto narrow = [&](const Box& image) {
-      if (image.is_empty()) return box.set_empty();
-      for (std::size_t i = 0; i < system_.form_count; ++i) box[i] = image[i];
-      system_.complete(box);
-    };
-    narrow(graph->image);
+    narrow_to(box, graph->image);
     // K contracts quadratically around a graph: iterate while it pays.
     for (int k = 0; k < 8 && !box.is_empty(); ++k) {
       const double before = box.max_width(system_.original_count);
-      narrow(krawczyk_.apply(head(box, system_.form_count)).image);
+      narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
       if (box.is_empty() || !(box.max_width(system_.original_count) < 0.9 * before)) break;
     }
     if (!box.is_empty()) propagation_.contract(box);  // the inequalities
@@ -490,7 +487,7 @@ class SearchWorker {
     if (box.max_width(system_.original_count) < options_.sigma)
       return {Outcome::kSolution, head(box, system_.form_count), {}, graph};
     // A graph's widest parameter; otherwise the preferred variables first, all originals once
-    // those are narrower than sigma.
+    // those are narrower than split_first_fraction times sigma.
     int split = -1;
     for (int j : graph_parameters_)
       if (box[j].width() >= 1e-3 * options_.sigma &&

@@ -117,9 +117,10 @@ KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const Sparse
   // 1999): every interval is a centre and a radius, products of a point matrix with them are
   // floating-point matrix products, and each rounding error is bounded by gamma_N times the
   // product of the magnitudes (Higham, "Accuracy and stability of numerical algorithms",
-  // section 3.1) and added to the radius. Interval for interval, this encloses what the
-  // entrywise outward-rounded products enclose, at the cost of a few sparse products in
-  // place of m times J's nonzeros interval multiplications (most of a grasp's shrink pass).
+  // section 3.1) and added to the radius. It encloses the same exact ranges as entrywise
+  // outward-rounded products (point-by-interval products as tightly, up to rounding; the
+  // interval-by-interval product E d at most 1.5 times as wide, Rump's bound), at the cost of
+  // a few sparse products in place of m times J's nonzeros interval multiplications.
   const auto ml = static_cast<long>(m), nl = static_cast<long>(n);
   const double u = 0x1p-53;
   // gamma_N with N above any length of a sum here, doubled for the few roundings of each

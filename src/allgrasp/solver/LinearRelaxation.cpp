@@ -138,9 +138,11 @@ void LinearRelaxationContractor::contract(Box& box) {
     const double margin = 1e-6 * (1 + scale);
     // (A row that cannot hold over the box keeps its own sides: its LP is infeasible then,
     // with a Farkas ray to check, rather than malformed.)
-    if (std::max(row_lo[i], lo - margin) <= std::min(row_hi[i], hi + margin)) {
-      row_lo[i] = std::max(row_lo[i], lo - margin);
-      row_hi[i] = std::min(row_hi[i], hi + margin);
+    const double boxed_lo = std::max(row_lo[i], lo - margin);
+    const double boxed_hi = std::min(row_hi[i], hi + margin);
+    if (boxed_lo <= boxed_hi) {
+      row_lo[i] = boxed_lo;
+      row_hi[i] = boxed_hi;
     }
   }
   std::vector<double> col_lo(n), col_hi(n), objective(n, 0.0);
