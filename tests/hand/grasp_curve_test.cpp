@@ -1,11 +1,11 @@
-// Planted curves: a random MA-I-like hand, a random configuration inside its limits, the
-// four-finger grasp it realises with one coupling, or the five-finger one without (so the
-// solution set is a curve either way), searched
-// by the complete solver over the object poses near the plant (within 0.05 of it in every
-// pose coordinate, units of the hand's reach; the joints over their whole ranges). The cover
-// must form one curve component through the plant, ordered into a path whose resampled
-// points are real grasps. The whole pose domain takes minutes (see the README), this region
-// seconds.
+// Planted curves and surfaces: a random MA-I-like hand, a random configuration inside its
+// limits, the four-finger grasp it realises with one coupling, or the five-finger one without
+// (so the solution set is a curve either way), or the four-finger one without coupling (a
+// surface), searched by the complete solver over the object poses near the plant (within 0.05
+// of it in every pose coordinate, units of the hand's reach; the joints over their whole
+// ranges). The cover must form one component of the expected kind through the plant; a curve's
+// is ordered into a path whose resampled points are real grasps. The whole pose domain takes
+// minutes (see the README), this region seconds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,11 +29,24 @@ double distance_to(const Box& box, const std::vector<double>& x, std::size_t cou
   return d;
 }
 
-void expect_curve_through_plant(const PlantedGrasp& p, unsigned seed) {
-  const double sigma = 0.05, region = 0.05;
-  const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
-  ASSERT_EQ(f.expected_dimension, 1);
-  const std::vector<double> x = configuration_point(f, p.hand, p.configuration);
+// A complete search of the poses within `region` of the plant, its components, and the one
+// whose boxes come nearest the plant.
+struct PlantSearch {
+  GraspFormulation formulation;
+  std::vector<double> plant;  // the planted configuration's original variables
+  std::vector<Box> boxes;     // the solution boxes
+  SolutionAnalysis analysis;
+  std::size_t through = 0;  // the nearest component (components.size(): none)
+  double nearest = INFINITY;
+};
+
+void search_near_plant(const PlantedGrasp& p, double sigma, double region, int dimension,
+                       unsigned seed, PlantSearch& s) {
+  s.formulation = formulate_grasp(p.hand, p.grasp);
+  const GraspFormulation& f = s.formulation;
+  ASSERT_EQ(f.expected_dimension, dimension);
+  s.plant = configuration_point(f, p.hand, p.configuration);
+  const std::vector<double>& x = s.plant;
   const LiftedSystem lifted = lift(to_normal_form(f.system));
   Box region_box = initial_search_box(lifted);
   for (const auto* index : {&f.o1, &f.o2, &f.origin})
@@ -49,27 +62,29 @@ void expect_curve_through_plant(const PlantedGrasp& p, unsigned seed) {
   search.join();
   const SolveResult result = search.result();
   ASSERT_EQ(result.status, SolveStatus::kComplete) << "seed " << seed;
-  std::vector<Box> boxes;
-  for (const auto& s : result.solutions) boxes.push_back(s.box);
-  ASSERT_FALSE(boxes.empty()) << "seed " << seed << ": no solution box near the plant";
-
-  const SolutionAnalysis analysis =
-      analyse_solutions(f.system, boxes, lifted.original_count, true, sigma);
-  // The plant within sigma of a curve component's box.
-  double nearest = INFINITY;
-  std::size_t through = analysis.components.size();
-  for (std::size_t c = 0; c < analysis.components.size(); ++c)
-    for (int b : analysis.components[c].boxes) {
-      const double d = distance_to(boxes[b], x, lifted.original_count);
-      if (d < nearest) {
-        nearest = d;
-        through = c;
+  for (const auto& solution : result.solutions) s.boxes.push_back(solution.box);
+  ASSERT_FALSE(s.boxes.empty()) << "seed " << seed << ": no solution box near the plant";
+  s.analysis = analyse_solutions(f.system, s.boxes, lifted.original_count, dimension == 1, sigma);
+  s.through = s.analysis.components.size();
+  for (std::size_t c = 0; c < s.analysis.components.size(); ++c)
+    for (int b : s.analysis.components[c].boxes) {
+      const double d = distance_to(s.boxes[b], x, lifted.original_count);
+      if (d < s.nearest) {
+        s.nearest = d;
+        s.through = c;
       }
     }
-  ASSERT_LT(nearest, sigma) << "seed " << seed;
-  ASSERT_LT(through, analysis.components.size());
-  EXPECT_EQ(analysis.components[through].kind, ComponentKind::kCurve) << "seed " << seed;
-  const SolutionPath& path = analysis.paths[through];
+  ASSERT_LT(s.nearest, sigma) << "seed " << seed;
+  ASSERT_LT(s.through, s.analysis.components.size());
+}
+
+void expect_curve_through_plant(const PlantedGrasp& p, unsigned seed) {
+  PlantSearch s;
+  search_near_plant(p, 0.05, 0.05, 1, seed, s);
+  if (::testing::Test::HasFatalFailure()) return;
+  const GraspFormulation& f = s.formulation;
+  EXPECT_EQ(s.analysis.components[s.through].kind, ComponentKind::kCurve) << "seed " << seed;
+  const SolutionPath& path = s.analysis.paths[s.through];
   ASSERT_GT(path.points.size(), 2u) << "seed " << seed;
   // Every resampled point a real grasp: fingertips on the contacts, normals opposed.
   for (const auto& point : path.points) {
@@ -77,6 +92,29 @@ void expect_curve_through_plant(const PlantedGrasp& p, unsigned seed) {
     const GraspResidual r = grasp_residual(p.hand, p.grasp, decode_configuration(f, Box(v)));
     EXPECT_LT(r.distance, 1e-9) << "seed " << seed << ": metres";
     EXPECT_LT(r.normal_angle, 1e-9) << "seed " << seed << ": radians";
+  }
+}
+
+// A surface (four fingers, no coupling) at a coarse sigma: the component through the plant is
+// a surface, it spans more than a few boxes in two directions, and every box of it holds a real
+// grasp nearby (its midpoint projects onto the equations within the box's width).
+void expect_surface_through_plant(const PlantedGrasp& p, unsigned seed) {
+  const double sigma = 0.1;
+  PlantSearch s;
+  search_near_plant(p, sigma, 0.03, 2, seed, s);
+  if (::testing::Test::HasFatalFailure()) return;
+  const Component& component = s.analysis.components[s.through];
+  EXPECT_EQ(component.kind, ComponentKind::kSurface) << "seed " << seed;
+  EXPECT_EQ(component.local_dimension, 2) << "seed " << seed;
+  EXPECT_GE(component.boxes.size(), 8u) << "seed " << seed;
+  const NormalForm form = to_normal_form(s.formulation.system);
+  const EquationProjector projector(form.system);
+  for (int b : component.boxes) {
+    const Box& box = s.boxes[b];
+    const auto projected = projector.project(box.midpoint());
+    ASSERT_TRUE(projected.converged) << "seed " << seed << ": box " << b;
+    EXPECT_LT(distance_to(box, projected.point, s.formulation.system.original_count()), sigma)
+        << "seed " << seed << ": box " << b;
   }
 }
 
@@ -93,6 +131,14 @@ TEST(PlantedCurve, FiveFingersWithoutCouplingGiveACurveThroughThePlant) {
     std::mt19937_64 rng(seed);
     const HandModel hand = random_ma1_like_hand(rng, 5);
     expect_curve_through_plant(plant_grasp(hand, rng, 5, {}), seed);
+  }
+}
+
+TEST(PlantedSurface, FourFingersWithoutCouplingGiveASurfaceThroughThePlant) {
+  for (unsigned seed : {1u, 2u}) {
+    std::mt19937_64 rng(seed);
+    const HandModel hand = random_ma1_like_hand(rng);
+    expect_surface_through_plant(plant_grasp(hand, rng, 4, {}), seed);
   }
 }
 

@@ -23,7 +23,10 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // whose pose is just under sigma is far from a solution box, and splitting a joint instead
   // leaves the LPs to narrow the pose. MA-I grasp-curve, two threads, one after the other:
   // 46.2 s (205 boxes) against 57.8 s (235); grasp-points the same (23 boxes, 5.9 s).
-  options.split_first_fraction = 0.1;
+  // Surfaces a fifth: halving the pose multiplies the boxes along two directions there. Slices
+  // of MA-I grasp-4contacts at sigma 0.1 (o1_z in [-0.09, -0.07], o0_x in [-0.09, -0.075]), two
+  // threads: 0.2 22.4 and 82.0 s, 0.1 28.7 and 108 s, 0.3 26.1 and 98.8 s, 0.5 27.3 s.
+  options.split_first_fraction = formulation.expected_dimension >= 2 ? 0.2 : 0.1;
   // Newton reaches grasp solutions from wide boxes: try Krawczyk on every box.
   options.krawczyk_width = INFINITY;
   options.split_by_smear = true;

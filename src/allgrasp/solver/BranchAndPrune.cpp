@@ -407,6 +407,13 @@ class SearchWorker {
         if (inside_certified(box)) return true;
       }
       if (narrow_as_graph(box)) return true;
+      // Curves and surfaces: a box narrower than sigma is a solution box already, and more
+      // passes only thin it (seldom emptying it: the same boxes on the surface and curve below).
+      // Two threads, one after the other: a generic four-contact MA-I surface at sigma 0.1 44.7
+      // against 50.0 s (51 178 against 63 917 LPs, the same 547 boxes), MA-I grasp-curve 44.2
+      // against 46.5 s (75 solution boxes against 72). Square systems go on: a pass may certify.
+      if (!krawczyk_.applies() && box.max_width(system_.original_count) < options_.sigma)
+        return true;
       if (relative_reduction(before, box, system_.original_count) < options_.min_reduction)
         return true;
     }
