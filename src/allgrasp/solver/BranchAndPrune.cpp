@@ -16,6 +16,7 @@
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LinearRelaxation.hpp"
 #include "allgrasp/solver/Propagation.hpp"
+#include "allgrasp/solver/SolutionPath.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
@@ -72,6 +73,7 @@ class SharedSearch {
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   const KrawczykOperator& krawczyk() const { return krawczyk_; }
+  const EquationProjector& projector() const { return projector_; }
   // Workers give up their current box as soon as possible (stop() or the stop request).
   bool abandoning() const {
     return abandon_.load(std::memory_order_relaxed) ||
@@ -321,6 +323,7 @@ class SharedSearch {
   const LiftedSystem& system_;
   const SolverOptions& options_;
   const KrawczykOperator krawczyk_;  // read-only: shared by the workers
+  const EquationProjector projector_;
   const bool wait_for_work_;
   const std::chrono::steady_clock::time_point start_;
   double base_seconds_ = 0;
@@ -353,6 +356,7 @@ class SearchWorker {
                     {options.rigorous_bounds, options.warm_start_relaxation,
                      options.relaxation_productive_fraction, options.relaxation_objective_bases}),
         krawczyk_(shared.krawczyk()),
+        projector_(shared.projector()),
         problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
         domain_(system.form.system.domain()),
         shared_(shared),
@@ -407,16 +411,27 @@ class SearchWorker {
         if (inside_certified(box)) return true;
       }
       if (narrow_as_graph(box)) return true;
-      // Curves and surfaces: a box narrower than sigma is a solution box already, and more
-      // passes only thin it (seldom emptying it: the same boxes on the surface and curve below).
-      // Two threads, one after the other: a generic four-contact MA-I surface at sigma 0.1 44.7
-      // against 50.0 s (51 178 against 63 917 LPs, the same 547 boxes), MA-I grasp-curve 44.2
-      // against 46.5 s (75 solution boxes against 72). Square systems go on: a pass may certify.
-      if (!krawczyk_.applies() && box.max_width(system_.original_count) < options_.sigma)
-        return true;
+      if (solution_box_already(box)) return true;
       if (relative_reduction(before, box, system_.original_count) < options_.min_reduction)
         return true;
     }
+    return true;
+  }
+
+  // Curves and surfaces: a box narrower than sigma is a solution box, and more passes only thin
+  // it, once it is seen to hold a solution (Gauss-Newton from its midpoint lands inside it,
+  // within the limits); a box that shows none goes on, and may be emptied. Two threads, one
+  // after the other: a generic four-contact MA-I surface at sigma 0.1 44.7 against 50.0 s
+  // (51 178 against 63 917 LPs, the same 547 boxes), MA-I grasp-curve 44.2 against 46.5 s
+  // (without the check, its cover had a stray one-box component). Square systems go on: a
+  // pass may certify.
+  bool solution_box_already(const Box& box) const {
+    if (krawczyk_.applies() || !(box.max_width(system_.original_count) < options_.sigma))
+      return false;
+    const auto p = projector_.project(head(box, system_.form_count).midpoint(), 20);
+    if (!p.converged || !projector_.admissible(p.point, 1e-9)) return false;
+    for (std::size_t i = 0; i < system_.original_count; ++i)
+      if (!box[i].contains(p.point[i])) return false;
     return true;
   }
 
@@ -524,6 +539,7 @@ class SearchWorker {
   PropagationContractor propagation_;
   LinearRelaxationContractor relaxation_;
   const KrawczykOperator& krawczyk_;
+  const EquationProjector& projector_;
   std::unique_ptr<Contractor> problem_;
   Box domain_;
   SharedSearch& shared_;
@@ -537,6 +553,7 @@ SharedSearch::SharedSearch(const LiftedSystem& system, const SolverOptions& opti
     : system_(system),
       options_(options),
       krawczyk_(system.form.system),
+      projector_(system.form.system),
       wait_for_work_(wait_for_work),
       start_(std::chrono::steady_clock::now()) {
   const int threads = std::max(1, options.threads);
