@@ -421,10 +421,12 @@ class SearchWorker {
   // Curves and surfaces: a box narrower than sigma is a solution box, and more passes only thin
   // it, once it is seen to hold a solution (Gauss-Newton from its midpoint lands inside it,
   // within the limits); a box that shows none goes on, and may be emptied. Two threads, one
-  // after the other: a generic four-contact MA-I surface at sigma 0.1 44.7 against 50.0 s
-  // (51 178 against 63 917 LPs, the same 547 boxes), MA-I grasp-curve 44.2 against 46.5 s
-  // (without the check, its cover had a stray one-box component). Square systems go on: a
-  // pass may certify.
+  // after the other, stopping at sigma without the check: a generic four-contact MA-I surface
+  // at sigma 0.1 44.7 against 50.0 s (51 178 against 63 917 LPs, the same 547 boxes), MA-I
+  // grasp-curve 44.2 against 46.5 s, but a stray one-box component beside the curve and the
+  // surface. With it the curve's cover is the old one (72 boxes) for 48 733 LPs against 58 254;
+  // grasp-4contacts takes 516 531 LPs (452 s) against 438 625 (412 s) without it. Square
+  // systems go on: a pass may certify.
   bool solution_box_already(const Box& box) const {
     if (krawczyk_.applies() || !(box.max_width(system_.original_count) < options_.sigma))
       return false;
