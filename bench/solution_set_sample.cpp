@@ -23,7 +23,7 @@
 
 #include "allgrasp/hand/LocalGraspSolver.hpp"
 #include "allgrasp/io/HandYaml.hpp"
-#include "allgrasp/solver/SolutionPath.hpp"
+#include "allgrasp/solver/EquationProjector.hpp"
 #include "allgrasp/system/InputError.hpp"
 #include "allgrasp/system/NormalForm.hpp"
 

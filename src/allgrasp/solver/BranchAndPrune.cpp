@@ -13,10 +13,10 @@
 
 #include "allgrasp/solver/BoxQueue.hpp"
 #include "allgrasp/solver/Components.hpp"
+#include "allgrasp/solver/EquationProjector.hpp"
 #include "allgrasp/solver/Krawczyk.hpp"
 #include "allgrasp/solver/LinearRelaxation.hpp"
 #include "allgrasp/solver/Propagation.hpp"
-#include "allgrasp/solver/SolutionPath.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
