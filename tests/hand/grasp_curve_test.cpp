@@ -2,10 +2,10 @@
 // limits, the four-finger grasp it realises with one coupling, or the five-finger one without
 // (so the solution set is a curve either way), or the four-finger one without coupling (a
 // surface), searched by the complete solver over the object poses near the plant (within 0.05
-// of it in every pose coordinate, units of the hand's reach; the joints over their whole
-// ranges). The cover must form one component of the expected kind through the plant; a curve's
-// is ordered into a path whose resampled points are real grasps. The whole pose domain takes
-// minutes (see the README), this region seconds.
+// of it in every pose coordinate for curves, 0.03 for surfaces, units of the hand's reach; the
+// joints over their whole ranges). The cover must form one component of the expected kind through
+// the plant; a curve's is ordered into a path whose resampled points are real grasps. The whole
+// pose domain takes minutes (see the README), this region seconds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,6 +33,7 @@ double distance_to(const Box& box, const std::vector<double>& x, std::size_t cou
 // whose boxes come nearest the plant.
 struct PlantSearch {
   GraspFormulation formulation;
+  NormalForm form;            // the formulation's, as searched
   std::vector<double> plant;  // the planted configuration's original variables
   std::vector<Box> boxes;     // the solution boxes
   SolutionAnalysis analysis;
@@ -47,7 +48,8 @@ void search_near_plant(const PlantedGrasp& p, double sigma, double region, int d
   ASSERT_EQ(f.expected_dimension, dimension);
   s.plant = configuration_point(f, p.hand, p.configuration);
   const std::vector<double>& x = s.plant;
-  const LiftedSystem lifted = lift(to_normal_form(f.system));
+  s.form = to_normal_form(f.system);
+  const LiftedSystem lifted = lift(s.form);
   Box region_box = initial_search_box(lifted);
   for (const auto* index : {&f.o1, &f.o2, &f.origin})
     for (int i : *index)
@@ -107,8 +109,7 @@ void expect_surface_through_plant(const PlantedGrasp& p, unsigned seed) {
   EXPECT_EQ(component.kind, ComponentKind::kSurface) << "seed " << seed;
   EXPECT_EQ(component.local_dimension, 2) << "seed " << seed;
   EXPECT_GE(component.boxes.size(), 8u) << "seed " << seed;
-  const NormalForm form = to_normal_form(s.formulation.system);
-  const EquationProjector projector(form.system);
+  const EquationProjector projector(s.form.system);
   for (int b : component.boxes) {
     const Box& box = s.boxes[b];
     const auto projected = projector.project(box.midpoint());
