@@ -37,6 +37,8 @@ struct SolverOptions {
   bool warm_start_relaxation = false;
   // LinearRelaxationContractor::Options::objective_bases.
   bool relaxation_objective_bases = true;
+  // LinearRelaxationContractor::Options::dantzig_pricing (grasps set it).
+  bool relaxation_dantzig_pricing = false;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

@@ -1,5 +1,6 @@
 #include "allgrasp/solver/LinearRelaxation.hpp"
 
+#include <ClpDualRowDantzig.hpp>
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 
@@ -70,6 +71,10 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
   // complete in 23 boxes, 7 910 LPs, 41 s against 577 boxes, 53 247 LPs, 243 s; Pramanik.bch
   // 9.9 s against 22 s; Bellido 95 against 259 boxes; Dietmaier's platform the same.
   lp_->scaling(0);
+  if (options_.dantzig_pricing) {
+    ClpDualRowDantzig dantzig;  // CLP keeps a copy
+    lp_->setDualRowPivotAlgorithm(dantzig);
+  }
 }
 
 LinearRelaxationContractor::~LinearRelaxationContractor() = default;
