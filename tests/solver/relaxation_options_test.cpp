@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "allgrasp/solver/BranchAndPrune.hpp"
@@ -74,6 +75,39 @@ TEST(ObjectiveBases, LaterPassesPivotLessForTheSameBounds) {
     EXPECT_NEAR(result[1][j].lo(), result[0][j].lo(), tolerance) << lifted.names[j];
     EXPECT_NEAR(result[1][j].hi(), result[0][j].hi(), tolerance) << lifted.names[j];
   }
+}
+
+TEST(RelaxationObjectives, AVariableLeftOutIsNotBoundedByLps) {
+  // kin1-6r after propagation, on one half of its box: a variable that an LP pass narrows
+  // keeps its bounds once its objectives are left out, and two LPs fewer run.
+  const std::string file = std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx";
+  const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
+  Box start = lifted.initial_box().bisect(0).first;
+  lifted.complete(start);
+  PropagationContractor(lifted).contract(start);
+  ASSERT_FALSE(start.is_empty());
+  LinearRelaxationContractor all(lifted);
+  Box a = start;
+  all.contract(a);
+  ASSERT_FALSE(a.is_empty());
+  std::size_t narrowed = 0;
+  while (narrowed < lifted.original_count && !(a[narrowed].width() < start[narrowed].width()))
+    ++narrowed;
+  ASSERT_LT(narrowed, lifted.original_count) << "the LPs narrow no variable here any more";
+
+  LinearRelaxationContractor::Options options;
+  options.objectives.assign(lifted.original_count, 1);
+  options.objectives[narrowed] = 0;
+  LinearRelaxationContractor without(lifted, options);
+  Box b = start;
+  without.contract(b);
+  ASSERT_FALSE(b.is_empty());
+  EXPECT_EQ(b[narrowed].lo(), start[narrowed].lo()) << lifted.names[narrowed];
+  EXPECT_EQ(b[narrowed].hi(), start[narrowed].hi()) << lifted.names[narrowed];
+  EXPECT_LT(without.statistics().lp_solved, all.statistics().lp_solved);
+
+  options.objectives.assign(lifted.original_count + 1, 1);
+  EXPECT_THROW(LinearRelaxationContractor(lifted, options), std::invalid_argument);
 }
 
 }  // namespace

@@ -62,8 +62,10 @@ TEST(RigorousBound, ContractorSearch) {
   for (int k = 0; k < 1500; ++k) {
     const Instance instance = badly_scaled_instance(rng, false);
     const LiftedSystem lifted = lift(to_normal_form(instance.system));
-    LinearRelaxationContractor rigorous(lifted, {true});
-    LinearRelaxationContractor unsafe(lifted, {false});
+    LinearRelaxationContractor::Options unsafe_options;
+    unsafe_options.rigorous = false;
+    LinearRelaxationContractor rigorous(lifted);
+    LinearRelaxationContractor unsafe(lifted, unsafe_options);
     Box safe_box = lifted.initial_box(), unsafe_box = lifted.initial_box();
     ASSERT_TRUE(test::head_contains(safe_box, instance.point));
     rigorous.contract(safe_box);

@@ -7,6 +7,43 @@
 
 namespace allgrasp {
 
+namespace {
+
+// Is t -> sin t (or cos t, for phase pi / 2) one-to-one over the angles of `range`? That is,
+// does the range lie within one [-pi/2 + k pi, pi/2 + k pi] (shifted by the phase)?
+bool monotone_over(const Interval& range, double phase) {
+  if (!range.is_bounded()) return false;
+  const double k = std::floor((range.lo() + phase + M_PI / 2) / M_PI + 1e-9);
+  return range.hi() + phase <= -M_PI / 2 + (k + 1) * M_PI + 1e-9;
+}
+
+// Per original variable, whether the LPs bound it (LinearRelaxationContractor::Options::
+// objectives): a joint whose range makes its angle a function of the sine has its cosine left
+// out (propagation through c^2 + s^2 = 1 and the cosine's sign over the range bounds it
+// exactly from the sine's bounds), otherwise the sine if the cosine is monotone there.
+std::vector<char> grasp_objectives(const HandModel& hand, const GraspFormulation& formulation) {
+  // The joints' cosines and sines are original variables, which come first (GraspFormulation).
+  std::vector<char> objectives(formulation.system.original_count(), 1);
+  std::vector<char> decided(objectives.size(), 0);  // per cosine: a coupled pair is seen twice
+  for (const auto& v : formulation.fingers)
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t c = v.cosine[i], s = v.sine[i];
+      if (c >= objectives.size() || s >= objectives.size() || decided[c]) continue;
+      const Interval& range = hand.fingers[v.finger].limits[i];
+      if (monotone_over(range, 0)) {
+        objectives[c] = 0;
+      } else if (monotone_over(range, M_PI / 2)) {
+        objectives[s] = 0;
+      } else {
+        continue;
+      }
+      decided[c] = 1;
+    }
+  return objectives;
+}
+
+}  // namespace
+
 SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
                                    const GraspFormulation& formulation, SolverOptions options) {
   const auto prototype = std::make_shared<const FingerInverseKinematics>(hand, grasp, formulation);
@@ -47,6 +84,16 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // against 46.1 s, grasp-points 5.7 against 5.7 s. (The Minibex benchmarks gain nothing:
   // Dietmaier's platform 15.3-15.5 against 14.4-14.6 s, so the default stays.)
   options.relaxation_dantzig_pricing = true;
+  // Curves and surfaces: no LPs on a joint's cosine where its sine fixes the angle (or on the
+  // sine where the cosine does); propagation bounds it from the other. Two threads, one after
+  // the other, against every LP: MA-I grasp-curve 22.9 against 36.2 s (205 boxes both, 32 681
+  // against 48 738 LPs; 71 solution boxes against 72), a generic four-contact MA-I surface at
+  // sigma 0.1 21.3 against 32.1 s (423 boxes against 405); a slice of grasp-4contacts (o1_z in
+  // [-0.09, -0.07]), one thread, 19.4 and 19.1 against 27.2 and 26.7 s. Not for isolated
+  // grasps, where the LPs' strength counts: grasp-points 5.6 against 4.8 s (29 boxes against
+  // 23).
+  if (formulation.expected_dimension > 0)
+    options.relaxation_objectives = grasp_objectives(hand, formulation);
   return options;
 }
 

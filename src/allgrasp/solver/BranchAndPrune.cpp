@@ -355,7 +355,7 @@ class SearchWorker {
         relaxation_(system,
                     {options.rigorous_bounds, options.warm_start_relaxation,
                      options.relaxation_productive_fraction, options.relaxation_objective_bases,
-                     options.relaxation_dantzig_pricing}),
+                     options.relaxation_dantzig_pricing, options.relaxation_objectives}),
         krawczyk_(shared.krawczyk()),
         projector_(shared.projector()),
         problem_(options.problem_contractor ? options.problem_contractor() : nullptr),

@@ -39,6 +39,9 @@ struct SolverOptions {
   bool relaxation_objective_bases = true;
   // LinearRelaxationContractor::Options::dantzig_pricing (grasps set it).
   bool relaxation_dantzig_pricing = false;
+  // LinearRelaxationContractor::Options::objectives: per original variable, whether the LPs
+  // minimise and maximise it (empty: all; grasps leave out joint cosines or sines).
+  std::vector<char> relaxation_objectives;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

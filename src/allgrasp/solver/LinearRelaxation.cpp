@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "allgrasp/solver/SafeBound.hpp"
 
@@ -71,6 +72,10 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
   // complete in 23 boxes, 7 910 LPs, 41 s against 577 boxes, 53 247 LPs, 243 s; Pramanik.bch
   // 9.9 s against 22 s; Bellido 95 against 259 boxes; Dietmaier's platform the same.
   lp_->scaling(0);
+  if (!options_.objectives.empty() && options_.objectives.size() != system.original_count)
+    throw std::invalid_argument(
+        "LinearRelaxationContractor: objectives must have one entry per "
+        "original variable");
   if (options_.dantzig_pricing) {
     ClpDualRowDantzig dantzig;  // CLP keeps a copy
     lp_->setDualRowPivotAlgorithm(dantzig);
@@ -204,6 +209,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     const int k = step % count;
     const int direction = step < count ? 1 : -1;
     if (box[k].width() == 0) continue;  // a point cannot shrink
+    if (!options_.objectives.empty() && !options_.objectives[k]) continue;
     const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
     if (choosy && !productive_[slot]) continue;
     if (direction > 0 ? at_lower[k] : at_upper[k]) {

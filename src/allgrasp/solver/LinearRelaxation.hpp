@@ -46,6 +46,11 @@ class LinearRelaxationContractor : public Contractor {
     // so steepest edge's weights are seldom worth their upkeep; where the LPs are large and
     // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see grasp_search_options).
     bool dantzig_pricing = false;
+    // Per original variable: are its minimum and maximum LPs solved? (Empty: all are.) A
+    // variable that propagation bounds exactly from another one's bounds (a joint's cosine from
+    // its sine over a range where the sine is monotone) can be left out; leaving LPs out only
+    // weakens the contraction, it never loses a solution.
+    std::vector<char> objectives;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}

@@ -1,0 +1,103 @@
+// The solver settings grasps run with (grasp_search_options): which LPs a curve or surface
+// search leaves to propagation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/hand/PlantedGrasp.hpp"
+#include "allgrasp/solver/LiftedSystem.hpp"
+#include "allgrasp/solver/Propagation.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+#include "support/random.hpp"
+
+namespace allgrasp {
+namespace {
+
+using test::Rng;
+
+// A four-finger grasp of a random MA-I-like hand without couplings (a surface), the joint
+// ranges the MA-I hand's ([-15, 15], [-90, 0], [0, 90], [0, 90] degrees; the thumb's second
+// [90, 270]), except the first finger's second joint: `lo` to `hi` degrees.
+struct Surface {
+  HandModel hand;
+  Grasp grasp;
+  GraspFormulation formulation;
+};
+Interval degrees(double lo, double hi) { return Interval(lo, hi) * (Interval(M_PI) / 180.0); }
+Surface surface_with_range(double lo, double hi) {
+  Rng rng(7);
+  Surface s;
+  s.hand = random_ma1_like_hand(rng);
+  for (std::size_t j = 0; j < s.hand.fingers.size(); ++j)
+    s.hand.fingers[j].limits = {degrees(-15, 15), j == 3 ? degrees(90, 270) : degrees(-90, 0),
+                                degrees(0, 90), degrees(0, 90)};
+  s.hand.fingers[0].limits[1] = degrees(lo, hi);
+  const PlantedGrasp p = plant_grasp(s.hand, rng, 4, {});
+  s.grasp = p.grasp;
+  s.formulation = formulate_grasp(s.hand, s.grasp);
+  return s;
+}
+
+TEST(GraspSearchOptions, SurfacesLeaveOutTheLpsOfTheCosineWhereTheSineFixesTheAngle) {
+  const Surface s = surface_with_range(-90, 0);
+  ASSERT_EQ(s.formulation.expected_dimension, 2);
+  const SolverOptions o = grasp_search_options(s.hand, s.grasp, s.formulation, {});
+  ASSERT_EQ(o.relaxation_objectives.size(), s.formulation.system.original_count());
+  int left_out = 0;
+  for (char b : o.relaxation_objectives) left_out += !b;
+  // The MA-I ranges make every angle a function of its sine: 16 cosines, nothing else, not the
+  // pose.
+  EXPECT_EQ(left_out, 16);
+  for (const auto& v : s.formulation.fingers)
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_FALSE(o.relaxation_objectives[v.cosine[i]]);
+      EXPECT_TRUE(o.relaxation_objectives[v.sine[i]]);
+    }
+  for (int k = 0; k < 9; ++k) EXPECT_TRUE(o.relaxation_objectives[k]);
+}
+
+TEST(GraspSearchOptions, OtherRangesLeaveOutTheSineOrNoLp) {
+  // [-120, 60]: neither monotone; [60, 120] and [-92, 0]: the cosine is, the sine is not.
+  for (auto [lo, hi, cosine_lp, sine_lp] :
+       {std::tuple{-120.0, 60.0, true, true}, std::tuple{60.0, 120.0, true, false},
+        std::tuple{-92.0, 0.0, true, false}}) {
+    const Surface s = surface_with_range(lo, hi);
+    const SolverOptions o = grasp_search_options(s.hand, s.grasp, s.formulation, {});
+    const FingerVariables& v = s.formulation.fingers[0];
+    ASSERT_EQ(v.finger, 0) << "the grasp's first contact is no longer the hand's first finger";
+    EXPECT_EQ(bool(o.relaxation_objectives[v.cosine[1]]), cosine_lp) << lo << " " << hi;
+    EXPECT_EQ(bool(o.relaxation_objectives[v.sine[1]]), sine_lp) << lo << " " << hi;
+  }
+}
+
+TEST(GraspSearchOptions, PropagationBoundsALeftOutCosineFromItsSine) {
+  // What leaving the cosine's LPs out relies on: over a range where the sine fixes the angle,
+  // narrowing the sine narrows the cosine by propagation (c^2 + s^2 = 1 and its sign) to the
+  // cosines of the sine's angles.
+  const Surface s = surface_with_range(-90, 0);
+  const LiftedSystem lifted = lift(to_normal_form(s.formulation.system));
+  const FingerVariables& v = s.formulation.fingers[0];
+  Box box = lifted.initial_box();
+  box[v.sine[1]] = intersect(box[v.sine[1]], Interval(-0.6, -0.5));
+  PropagationContractor(lifted).contract(box);
+  ASSERT_FALSE(box.is_empty());
+  // cos(asin(-0.6)) = 0.8, cos(asin(-0.5)) = 0.866...
+  EXPECT_NEAR(box[v.cosine[1]].lo(), 0.8, 1e-6);
+  EXPECT_NEAR(box[v.cosine[1]].hi(), std::sqrt(0.75), 1e-6);
+}
+
+TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
+  Rng rng(3);
+  const HandModel hand = random_ma1_like_hand(rng);
+  const PlantedGrasp p =
+      plant_grasp(hand, rng, 4, {{hand.fingers[0].name, 3, 4}, {hand.fingers[1].name, 3, 4}});
+  const GraspFormulation f = formulate_grasp(hand, p.grasp);
+  ASSERT_EQ(f.expected_dimension, 0);
+  EXPECT_TRUE(grasp_search_options(hand, p.grasp, f, {}).relaxation_objectives.empty());
+}
+
+}  // namespace
+}  // namespace allgrasp
