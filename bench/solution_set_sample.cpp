@@ -64,11 +64,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const Grasp grasp = read_grasp_yaml(argv[1]);
-    const std::string hand_path = hand_file.empty() ? grasp.hand : hand_file;
-    if (hand_path.empty()) throw InputError(argv[1], "no hand: give --hand HAND.yaml");
-    const HandModel hand = read_hand_yaml(hand_path);
-    check_grasp_against_hand(grasp, hand);
+    const GraspProblem problem = read_grasp_problem(argv[1], hand_file);
+    const Grasp& grasp = problem.grasp;
+    const HandModel& hand = problem.hand;
     const GraspFormulation formulation = formulate_grasp(hand, grasp);
     const std::size_t originals = formulation.system.original_count();
     const LocalGraspSolver solver(hand, grasp);

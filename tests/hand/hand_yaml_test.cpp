@@ -209,6 +209,16 @@ TEST(HandYaml, ReadFromDisk) {
   const HandModel hand = read_hand_yaml(g.hand);
   EXPECT_EQ(hand.fingers.size(), 2u);
   EXPECT_NO_THROW(check_grasp_against_hand(g, hand));
+  // The same through read_grasp_problem: the grasp's own hand, or the one given instead.
+  const GraspProblem p = read_grasp_problem((dir / "g.yaml").string());
+  EXPECT_EQ(p.hand.fingers.size(), 2u);
+  EXPECT_EQ(p.grasp.contacts.size(), 2u);
+  std::ofstream(dir / "nohand.yaml") << replace(kGrasp, "hand: hand.yaml\n", "");
+  const std::string nohand = (dir / "nohand.yaml").string();
+  EXPECT_MESSAGE(error_of([&] { read_grasp_problem(nohand); }), nohand, "no hand");
+  EXPECT_EQ(read_grasp_problem(nohand, (dir / "hand.yaml").string()).hand.fingers.size(), 2u);
+  EXPECT_MESSAGE(error_of([&] { read_grasp_problem(nohand, (dir / "missing.yaml").string()); }),
+                 (dir / "missing.yaml").string(), "cannot open the file");
   fs::remove_all(dir);
 }
 

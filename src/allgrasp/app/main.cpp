@@ -200,22 +200,6 @@ std::string grasp_table(const nlohmann::json& result) {
   return out.str();
 }
 
-struct GraspProblem {
-  HandModel hand;
-  Grasp grasp;
-};
-
-GraspProblem load_grasp_problem(const std::string& grasp_file, const std::string& hand_file) {
-  GraspProblem p;
-  p.grasp = read_grasp_yaml(grasp_file);
-  const std::string hand_path = hand_file.empty() ? p.grasp.hand : hand_file;
-  if (hand_path.empty())
-    throw InputError(grasp_file, "no hand: give 'hand:' in the grasp file or --hand HAND.yaml");
-  p.hand = read_hand_yaml(hand_path);
-  check_grasp_against_hand(p.grasp, p.hand);
-  return p;
-}
-
 struct PathOptions {
   double spacing = 0;  // arc length between path points (0: the solution box width)
   std::string csv;     // write the paths here as CSV ("" : do not)
@@ -224,7 +208,7 @@ struct PathOptions {
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
               bool sigma_given, std::optional<double> lp_productive, const std::string& json_path,
               const PathOptions& paths, bool table, const Persistence& persistence) {
-  const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
+  const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
@@ -389,7 +373,7 @@ int main(int argc, char** argv) {
       return run_solve(file, options, json_path, table, persistence);
     }
     if (*export_cmd) {
-      const GraspProblem p = load_grasp_problem(grasp_file, hand_file);
+      const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
       const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
       std::cout << to_minibex(
           f.system, "grasp " + grasp_file + " on hand " + p.hand.name + " (lengths in units of " +

@@ -439,4 +439,15 @@ void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand) {
   }
 }
 
+GraspProblem read_grasp_problem(const std::string& grasp_file, const std::string& hand_file) {
+  GraspProblem p;
+  p.grasp = read_grasp_yaml(grasp_file);
+  const std::string hand_path = hand_file.empty() ? p.grasp.hand : hand_file;
+  if (hand_path.empty())
+    throw InputError(grasp_file, "no hand: give 'hand:' in the grasp file or --hand HAND.yaml");
+  p.hand = read_hand_yaml(hand_path);
+  check_grasp_against_hand(p.grasp, p.hand);
+  return p;
+}
+
 }  // namespace allgrasp

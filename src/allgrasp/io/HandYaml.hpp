@@ -27,4 +27,13 @@ Grasp parse_grasp_yaml(const std::string& text, const std::string& file);
 // with joints in 1..4 and first != second. Throws InputError naming the grasp file and field.
 void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand);
 
+// A grasp file with its hand, checked against each other: the hand is `hand_file`, or the
+// grasp file's `hand:` when `hand_file` is empty (InputError naming the grasp file when
+// neither gives one).
+struct GraspProblem {
+  HandModel hand;
+  Grasp grasp;
+};
+GraspProblem read_grasp_problem(const std::string& grasp_file, const std::string& hand_file = "");
+
 }  // namespace allgrasp
