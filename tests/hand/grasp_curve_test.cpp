@@ -2,8 +2,8 @@
 // limits, the four-finger grasp it realises with one coupling, or the five-finger one without
 // (so the solution set is a curve either way), or the four-finger one without coupling (a
 // surface), searched by the complete solver over the object poses near the plant (within 0.05
-// of it in every pose coordinate for curves, 0.03 for surfaces, units of the hand's reach; the
-// joints over their whole ranges). The cover must form one component of the expected kind through
+// of it in every pose coordinate, units of the hand's reach; the joints over their whole
+// ranges). The cover must form one component of the expected kind through
 // the plant; a curve's is ordered into a path whose resampled points are real grasps. The whole
 // pose domain takes minutes (see the README), this region seconds.
 #include <gtest/gtest.h>
@@ -103,7 +103,7 @@ void expect_curve_through_plant(const PlantedGrasp& p, unsigned seed) {
 void expect_surface_through_plant(const PlantedGrasp& p, unsigned seed) {
   const double sigma = 0.1;
   PlantSearch s;
-  search_near_plant(p, sigma, 0.03, 2, seed, s);
+  search_near_plant(p, sigma, 0.05, 2, seed, s);
   if (::testing::Test::HasFatalFailure()) return;
   const Component& component = s.analysis.components[s.through];
   EXPECT_EQ(component.kind, ComponentKind::kSurface) << "seed " << seed;
