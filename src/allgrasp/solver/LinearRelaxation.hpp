@@ -42,7 +42,7 @@ class LinearRelaxationContractor : public Contractor {
     // in, on any earlier box of this contractor (see objective_basis_).
     bool objective_bases = true;
     // The dual simplex's choice of leaving row: Dantzig's rule (largest infeasibility) instead
-    // of CLP's steepest edge. Each LP starts from a restored basis after a few dozen pivots,
+    // of CLP's steepest edge. Each LP starts from a restored basis and takes a few dozen pivots,
     // so steepest edge's weights are seldom worth their upkeep; where the LPs are large and
     // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see grasp_search_options).
     bool dantzig_pricing = false;
