@@ -3,9 +3,9 @@
 // (so the solution set is a curve either way), or the four-finger one without coupling (a
 // surface), searched by the complete solver over the object poses near the plant (within 0.05
 // of it in every pose coordinate, units of the hand's reach; the joints over their whole
-// ranges). The cover must form one component of the expected kind through
-// the plant; a curve's is ordered into a path whose resampled points are real grasps. The whole
-// pose domain takes minutes (see the README), this region seconds.
+// ranges). The cover must form one component of the expected kind through the plant; a curve's
+// is ordered into a path whose resampled points are real grasps. The whole pose domain takes
+// minutes (see the README), this region seconds.
 #include <gtest/gtest.h>
 
 #include <algorithm>

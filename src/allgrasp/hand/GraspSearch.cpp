@@ -24,20 +24,17 @@ bool monotone_over(const Interval& range, double phase) {
 std::vector<char> grasp_objectives(const HandModel& hand, const GraspFormulation& formulation) {
   // The joints' cosines and sines are original variables, which come first (GraspFormulation).
   std::vector<char> objectives(formulation.system.original_count(), 1);
-  std::vector<char> decided(objectives.size(), 0);  // per cosine: a coupled pair is seen twice
   for (const auto& v : formulation.fingers)
     for (int i = 0; i < 4; ++i) {
       const std::size_t c = v.cosine[i], s = v.sine[i];
-      if (c >= objectives.size() || s >= objectives.size() || decided[c]) continue;
+      if (c >= objectives.size() || s >= objectives.size()) continue;
+      // A coupled pair is seen once per joint: one of the two left out is enough.
+      if (!objectives[c] || !objectives[s]) continue;
       const Interval& range = hand.fingers[v.finger].limits[i];
-      if (monotone_over(range, 0)) {
+      if (monotone_over(range, 0))
         objectives[c] = 0;
-      } else if (monotone_over(range, M_PI / 2)) {
+      else if (monotone_over(range, M_PI / 2))
         objectives[s] = 0;
-      } else {
-        continue;
-      }
-      decided[c] = 1;
     }
   return objectives;
 }

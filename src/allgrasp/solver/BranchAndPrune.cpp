@@ -344,6 +344,22 @@ class SharedSearch {
   int running_ = 0;
 };
 
+namespace {
+
+// The LP contractor's settings among the solver's, by name (several are flags alike).
+LinearRelaxationContractor::Options relaxation_options(const SolverOptions& options) {
+  LinearRelaxationContractor::Options o;
+  o.rigorous = options.rigorous_bounds;
+  o.warm_start = options.warm_start_relaxation;
+  o.productive_fraction = options.relaxation_productive_fraction;
+  o.objective_bases = options.relaxation_objective_bases;
+  o.dantzig_pricing = options.relaxation_dantzig_pricing;
+  o.objectives = options.relaxation_objectives;
+  return o;
+}
+
+}  // namespace
+
 // One worker: its own contractors (and so its own LP), over the shared search.
 class SearchWorker {
  public:
@@ -352,10 +368,7 @@ class SearchWorker {
       : system_(system),
         options_(options),
         propagation_(system),
-        relaxation_(system,
-                    {options.rigorous_bounds, options.warm_start_relaxation,
-                     options.relaxation_productive_fraction, options.relaxation_objective_bases,
-                     options.relaxation_dantzig_pricing, options.relaxation_objectives}),
+        relaxation_(system, relaxation_options(options)),
         krawczyk_(shared.krawczyk()),
         projector_(shared.projector()),
         problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
