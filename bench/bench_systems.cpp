@@ -5,7 +5,7 @@
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
 //                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
-//                 [--expect Kin1.bch=16 ...]
+//                 [--expand-powered-sums] [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
 #include <cstdio>
@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   bool split_by_smear = false;
   bool objective_bases = true;
   bool graph_boxes = true;
+  MinibexOptions reading;
   double sigma = allgrasp::SolverOptions{}.sigma;
   double min_reduction = allgrasp::SolverOptions{}.min_reduction;
   double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
       objective_bases = false;
     } else if (a == "--no-graph-boxes") {
       graph_boxes = false;
+    } else if (a == "--expand-powered-sums") {
+      reading.name_powered_sums = false;
     } else if (a == "--sigma" && i + 1 < argc) {
       sigma = std::stod(argv[++i]);
     } else if (a == "--lp-productive" && i + 1 < argc) {
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
     const std::string name = file.filename().string();
     const std::string want = expected.count(name) ? expected[name] : expected_in_file(file);
     try {
-      const NormalForm form = to_normal_form(read_minibex_file(file.string()));
+      const NormalForm form = to_normal_form(read_minibex_file(file.string(), reading));
       const LiftedSystem lifted = lift(form);
       SolverOptions options;
       options.time_limit = time_limit;

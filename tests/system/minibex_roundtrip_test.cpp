@@ -241,7 +241,9 @@ struct Expected {
 const std::map<std::string, Expected> kPeerFiles = {
     {"Bellido.bch", {9, 9, 0, 2}},
     {"Dietmaier.bch", {12, 12, 0, 2}},
-    {"Directkin.bch", {13, 15, 2, 6}},
+    // Its two squared sums of three rotated coordinates each named: six sums and their
+    // definitions, degree 3 (6 expanded).
+    {"Directkin.bch", {19, 21, 2, 3}},
     {"Fourbar-icse.bch", {35, 35, 0, 2}},
     {"Fourbar.bch", {4, 4, 0, 4}},
     {"Fourbarbis-1.bch", {8, 8, 0, 4}},

@@ -219,7 +219,7 @@ class Parser {
       else
         fail_here("expected '=', '<=' or '>=' in the constraint");
       Polynomial rhs = parse_expression();
-      lhs -= rhs;
+      lhs = keep_named_sums(lhs - rhs, line);
       if (lhs.is_constant()) {
         // A constraint without variables is either always true or makes the system empty;
         // keep it (the solver sees an infeasible constant) rather than hiding it.
@@ -429,6 +429,7 @@ class Parser {
     if (base.is_constant()) return Polynomial(pow(base.constant(), n));
     if (n < 0)
       fail_at(line, "a negative power of an expression of the variables is not polynomial");
+    if (n >= 2) base = named_if_a_sum(std::move(base), line);
     // Binary powering with the term limit checked before each product.
     Polynomial result(Interval(1.0));
     for (int k = n; k > 0;) {
@@ -437,6 +438,69 @@ class Parser {
       if (k > 0) base = multiply_checked(base, base, line);
     }
     return result;
+  }
+
+  // A power of a sum over several variables, such as a squared distance (a + b x y + c z)^2,
+  // is written as u^n with a new auxiliary variable u and the equation u = a + b x y + c z
+  // (kept only where the constraint is a sum of such squares, keep_named_sums): expanded, its
+  // relaxation has a product per pair of terms and loses that the square is never negative
+  // (IBEX Directkin.bch, whose squared rotated coordinates expand to 49 auxiliaries: complete
+  // in 59 s on one thread instead of unfinished at 120 s). A linear sum stays expanded: the
+  // squares of the variables it shares with other constraints cancel in the LP's linear
+  // combinations (the planar 3-RPR platform: 29 boxes named against 13), as does a
+  // one-variable sum, (x - a)^2, which is as tight expanded. Only over bounded variables: u's
+  // domain comes from theirs, and a variable given no domain must stay bounded by the
+  // constraints quadratic in it (DomainBounds), which an equation linear in it would hide.
+  Polynomial named_if_a_sum(Polynomial base, int line) {
+    if (!options_.name_powered_sums) return base;
+    const std::vector<int> used = base.variables();
+    if (base.size() < 2 || used.size() < 2 || base.degree() < 2) return base;
+    for (int v : used)
+      if (!variables_[v].domain.is_bounded()) return base;
+    for (const auto& named : named_sums_)
+      if (named.sum.terms() == base.terms()) return Polynomial::variable(named.variable);
+    const int index = static_cast<int>(variables_.size());
+    variables_.push_back({"", Interval::entire(), VariableRole::kAuxiliary});
+    named_sums_.push_back({index, base, constraints_.size()});
+    constraints_.push_back({Polynomial::variable(index) - base, Relation::kEqual, line});
+    return Polynomial::variable(index);
+  }
+
+  const Polynomial* named_sum(int variable) const {
+    for (const auto& named : named_sums_)
+      if (named.variable == variable) return &named.sum;
+    return nullptr;
+  }
+
+  // The constraint with its named sums, if each occurs only in even powers whose coefficients
+  // have one sign (a sum of squares, bounded below, which the named form relaxes tightly);
+  // otherwise with them expanded again: in a difference of squares such as Pramanik.bch's
+  // -u^2 + v^2 + w^2 = 0 the expanded terms cancel (named: 18 897 boxes against 1 493).
+  Polynomial keep_named_sums(Polynomial p, int line) const {
+    int sign = 0;
+    bool convex = true, any = false;
+    for (const auto& [m, c] : p.terms())
+      for (const auto& [v, e] : m.factors()) {
+        if (!named_sum(v)) continue;
+        any = true;
+        const int s = c.lo() > 0 ? 1 : c.hi() < 0 ? -1 : 0;
+        if (m.factors().size() != 1 || e % 2 != 0 || s == 0 || (sign != 0 && s != sign))
+          convex = false;
+        sign = s;
+      }
+    if (!any || convex) return p;
+    Polynomial expanded;
+    for (const auto& [m, c] : p.terms()) {
+      Polynomial term(c);
+      for (const auto& [v, e] : m.factors()) {
+        const Polynomial* sum = named_sum(v);
+        const Polynomial factor = sum ? *sum : Polynomial::variable(v);
+        for (int k = 0; k < e; ++k) term = multiply_checked(term, factor, line);
+      }
+      expanded += term;
+      check_size(expanded, line);
+    }
+    return expanded;
   }
 
   Polynomial multiply_checked(const Polynomial& a, const Polynomial& b, int line) const {
@@ -528,7 +592,10 @@ class Parser {
     expect("(", "after '" + name + "'");
     Polynomial argument = parse_expression();
     expect(")", "to close '" + name + "('");
-    if (lower == "sqr") return multiply_checked(argument, argument, line);
+    if (lower == "sqr") {
+      argument = named_if_a_sum(std::move(argument), line);
+      return multiply_checked(argument, argument, line);
+    }
     if (argument.is_constant())
       return Polynomial(lower == "cos" ? cos(argument.constant()) : sin(argument.constant()));
     // Only the angle itself: one term, coefficient exactly 1, degree 1.
@@ -591,7 +658,7 @@ class Parser {
     std::vector<int> new_index(variables_.size(), -1);
     PolynomialSystem system;
     for (int i = 0; i < static_cast<int>(variables_.size()); ++i) {
-      if (substitutes_.count(i)) continue;
+      if (substitutes_.count(i) || variables_[i].role != VariableRole::kOriginal) continue;
       if (auto it = angles_.find(i); it != angles_.end()) {
         const std::string base = identifier_of(variables_[i].name);
         const int line = it->second.line;
@@ -612,8 +679,32 @@ class Parser {
       }
       return q;
     };
-    for (const auto& c : constraints_)
+    // The named sums after every original variable, each with the range of its sum over the
+    // domains (those of earlier sums included) as its own.
+    // A named sum that every constraint using it expanded again is left out, with its
+    // definition; one that a kept sum is defined from stays (latest first: a definition only
+    // refers to earlier sums).
+    std::vector<char> referenced(variables_.size(), 0);
+    std::vector<int> defines(constraints_.size(), -1);  // the sum a constraint defines
+    for (const auto& named : named_sums_) defines[named.definition] = named.variable;
+    for (std::size_t k = 0; k < constraints_.size(); ++k)
+      if (defines[k] < 0)
+        for (int v : constraints_[k].polynomial.variables()) referenced[v] = 1;
+    for (auto it = named_sums_.rbegin(); it != named_sums_.rend(); ++it)
+      if (referenced[it->variable])
+        for (int v : it->sum.variables()) referenced[v] = 1;
+    int named = 0;
+    for (const auto& n : named_sums_) {
+      if (!referenced[n.variable]) continue;
+      new_index[n.variable] =
+          system.add_variable({fresh_name("_sum" + std::to_string(named++)),
+                               remap(n.sum).evaluate(system.domain()), VariableRole::kAuxiliary});
+    }
+    for (std::size_t k = 0; k < constraints_.size(); ++k) {
+      const Constraint& c = constraints_[k];
+      if (defines[k] >= 0 && new_index[defines[k]] < 0) continue;
       system.add_constraint({remap(c.polynomial), c.relation, c.line});
+    }
     for (std::size_t k = 0; k < pragma_angles_.size(); ++k) {
       const AngleVariable& a = pragma_angles_[k];
       // A variable replaced by its own cosine and sine is gone.
@@ -637,6 +728,12 @@ class Parser {
   std::vector<Constraint> constraints_;
   std::map<int, Angle> angles_;  // by the angle variable's parsed index
   std::set<int> substitutes_;    // parsed indices of cosine and sine variables
+  struct NamedSum {
+    int variable;            // parsed index of u
+    Polynomial sum;          // what u stands for
+    std::size_t definition;  // index in constraints_ of u - sum = 0
+  };
+  std::vector<NamedSum> named_sums_;
   std::vector<AngleVariable> pragma_angles_;
   std::vector<int> pragma_angle_lines_;  // where each of pragma_angles_ was written
 };
