@@ -5,7 +5,7 @@
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
 //                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
-//                 [--expand-powered-sums] [--expect Kin1.bch=16 ...]
+//                 [--expand-powered-sums] [--all-trigonometry-lps] [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
 #include <cstdio>
@@ -18,6 +18,7 @@
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/ProcessMemory.hpp"
+#include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/InputError.hpp"
 #include "allgrasp/system/MinibexReader.hpp"
 #include "allgrasp/system/NormalForm.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   bool objective_bases = true;
   bool graph_boxes = true;
   MinibexOptions reading;
+  bool all_trigonometry_lps = false;
   double sigma = allgrasp::SolverOptions{}.sigma;
   double min_reduction = allgrasp::SolverOptions{}.min_reduction;
   double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
@@ -59,6 +61,8 @@ int main(int argc, char** argv) {
       objective_bases = false;
     } else if (a == "--no-graph-boxes") {
       graph_boxes = false;
+    } else if (a == "--all-trigonometry-lps") {
+      all_trigonometry_lps = true;
     } else if (a == "--expand-powered-sums") {
       reading.name_powered_sums = false;
     } else if (a == "--sigma" && i + 1 < argc) {
@@ -97,6 +101,9 @@ int main(int argc, char** argv) {
       options.min_reduction = min_reduction;
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
+      // As `allgrasp solve` does.
+      if (!all_trigonometry_lps)
+        options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });

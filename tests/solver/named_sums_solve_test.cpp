@@ -1,10 +1,12 @@
 // Powers of sums named by the Minibex reader (MinibexOptions::name_powered_sums) leave the
 // solutions as they are: the same certified roots as the expanded system, and IBEX's
-// Directkin, which the expanded form does not finish, complete.
+// Directkin, which the expanded form does not finish, complete (as `allgrasp solve` runs it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
+#include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/MinibexReader.hpp"
 #include "solver_test_support.hpp"
 
@@ -58,6 +60,10 @@ TEST(NamedSums, IbexDirectkinIsComplete) {
   SolverOptions options;
   options.time_limit = 400;
   options.threads = 2;
+  // As `allgrasp solve` runs it: no LPs on the cosines of its two half-turn angles.
+  options.relaxation_objectives = objectives_without_redundant_trigonometry(system);
+  ASSERT_EQ(
+      std::count(options.relaxation_objectives.begin(), options.relaxation_objectives.end(), 0), 2);
   const SolveResult result = test::solve_system(system, options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);
   ASSERT_EQ(result.solutions.size(), 2u);

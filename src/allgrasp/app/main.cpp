@@ -145,6 +145,10 @@ int run_solve(const std::string& file, const SolverOptions& base, const std::str
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
+  // No LPs on a cosine its sine fixes over the angle's domain (or the reverse): IBEX's
+  // Directkin.bch (two angles over [-pi/2, pi/2]), one thread, two runs each way alternating,
+  // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981).
+  options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);

@@ -4,18 +4,11 @@
 #include <memory>
 
 #include "allgrasp/hand/FingerInverseKinematics.hpp"
+#include "allgrasp/system/AngleArc.hpp"
 
 namespace allgrasp {
 
 namespace {
-
-// Is t -> sin t (or cos t, for phase pi / 2) one-to-one over the angles of `range`? That is,
-// does the range lie within one [-pi/2 + k pi, pi/2 + k pi] (shifted by the phase)?
-bool monotone_over(const Interval& range, double phase) {
-  if (!range.is_bounded()) return false;
-  const double k = std::floor((range.lo() + phase + M_PI / 2) / M_PI + 1e-9);
-  return range.hi() + phase <= -M_PI / 2 + (k + 1) * M_PI + 1e-9;
-}
 
 // Per original variable, whether the LPs bound it (LinearRelaxationContractor::Options::
 // objectives): a joint whose range makes its angle a function of the sine has its cosine left
@@ -31,9 +24,9 @@ std::vector<char> grasp_objectives(const HandModel& hand, const GraspFormulation
       // A coupled pair is seen once per joint: one of the two left out is enough.
       if (!objectives[c] || !objectives[s]) continue;
       const Interval& range = hand.fingers[v.finger].limits[i];
-      if (monotone_over(range, 0))
+      if (sine_monotone_over(range))
         objectives[c] = 0;
-      else if (monotone_over(range, M_PI / 2))
+      else if (cosine_monotone_over(range))
         objectives[s] = 0;
     }
   return objectives;

@@ -112,4 +112,37 @@ Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Int
   return angle + Interval(k) * Interval::two_pi();
 }
 
+namespace {
+
+// Does the range lie within one [-pi/2 + k pi, pi/2 + k pi], shifted by -phase? (Slack of 1e-9
+// either way: a limit written to nine decimals, such as 1.570796327, still counts.)
+bool monotone_over(const Interval& range, double phase) {
+  if (!range.is_bounded()) return false;
+  const double k = std::floor((range.lo() + phase + M_PI / 2) / M_PI + 1e-9);
+  return range.hi() + phase <= -M_PI / 2 + (k + 1) * M_PI + 1e-9;
+}
+
+}  // namespace
+
+bool sine_monotone_over(const Interval& range) { return monotone_over(range, 0); }
+bool cosine_monotone_over(const Interval& range) { return monotone_over(range, M_PI / 2); }
+
+std::vector<char> objectives_without_redundant_trigonometry(const PolynomialSystem& system) {
+  std::vector<char> objectives(system.original_count(), 1);
+  bool any = false;
+  for (const auto& a : system.angles()) {
+    const auto c = static_cast<std::size_t>(a.cosine), s = static_cast<std::size_t>(a.sine);
+    if (c >= objectives.size() || s >= objectives.size()) continue;
+    if (sine_monotone_over(a.domain))
+      objectives[c] = 0;
+    else if (cosine_monotone_over(a.domain))
+      objectives[s] = 0;
+    else
+      continue;
+    any = true;
+  }
+  if (!any) objectives.clear();
+  return objectives;
+}
+
 }  // namespace allgrasp

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "allgrasp/interval/Interval.hpp"
 #include "allgrasp/system/PolynomialSystem.hpp"
@@ -29,5 +30,17 @@ Interval angle_in_domain(const Interval& angle, const Interval& domain);
 // An enclosure of { atan2(s, c) + 2k pi : (c, s) in the box } placed in the branch that meets
 // `domain` (the angle's range). The whole domain when the box holds the origin.
 Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Interval& domain);
+
+// Is sin (cos) one-to-one over the angles of `range`, which then lies within one
+// [-pi/2 + k pi, pi/2 + k pi] (within one [k pi, (k + 1) pi])?
+bool sine_monotone_over(const Interval& range);
+bool cosine_monotone_over(const Interval& range);
+
+// Per original variable of `system`, whether an LP should bound it
+// (LinearRelaxationContractor::Options::objectives): 0 for the cosine of an angle whose sine is
+// monotone over its domain, since c^2 + s^2 = 1 and the sign of c over the domain give c's
+// bounds exactly from s's (propagation does it), or else for the sine where the cosine is; 1
+// otherwise. Empty when no angle allows either.
+std::vector<char> objectives_without_redundant_trigonometry(const PolynomialSystem& system);
 
 }  // namespace allgrasp
