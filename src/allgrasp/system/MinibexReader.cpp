@@ -445,7 +445,7 @@ class Parser {
   // (kept only where the constraint is a sum of such squares, keep_named_sums): expanded, its
   // relaxation has a product per pair of terms and loses that the square is never negative
   // (IBEX Directkin.bch, whose squared rotated coordinates expand to 49 auxiliaries: complete
-  // in 59 s on one thread instead of unfinished at 120 s). A linear sum stays expanded: the
+  // in 58 s on one thread instead of unfinished at 120 s). A linear sum stays expanded: the
   // squares of the variables it shares with other constraints cancel in the LP's linear
   // combinations (the planar 3-RPR platform: 29 boxes named against 13), as does a
   // one-variable sum, (x - a)^2, which is as tight expanded. Only over bounded variables: u's
@@ -679,11 +679,9 @@ class Parser {
       }
       return q;
     };
-    // The named sums after every original variable, each with the range of its sum over the
-    // domains (those of earlier sums included) as its own.
-    // A named sum that every constraint using it expanded again is left out, with its
-    // definition; one that a kept sum is defined from stays (latest first: a definition only
-    // refers to earlier sums).
+    // The named sums after every original variable. One that every constraint using it
+    // expanded again is left out, with its definition; one that a kept sum is defined from
+    // stays (latest first: a definition only refers to earlier sums).
     std::vector<char> referenced(variables_.size(), 0);
     std::vector<int> defines(constraints_.size(), -1);  // the sum a constraint defines
     for (const auto& named : named_sums_) defines[named.definition] = named.variable;
@@ -693,6 +691,7 @@ class Parser {
     for (auto it = named_sums_.rbegin(); it != named_sums_.rend(); ++it)
       if (referenced[it->variable])
         for (int v : it->sum.variables()) referenced[v] = 1;
+    // Each with the range of its sum over the domains (earlier sums' included) as its own.
     int named = 0;
     for (const auto& n : named_sums_) {
       if (!referenced[n.variable]) continue;
