@@ -318,6 +318,35 @@ TEST_F(Cli, NormalFormReadsBack) {
   }
 }
 
+// Two squared sums of rotated coordinates equal to a distance: named by default (and shown by
+// normal-form), expanded on request, the same certified roots either way.
+TEST_F(Cli, PoweredSumsNamedOrExpanded) {
+  const fs::path file =
+      write("sums.mbx",
+            "Variables\n  x in [-2, 2];\n  y in [-2, 2];\n  t in [-1.5, 1.5];\nConstraints\n"
+            "  (cos(t)*x - sin(t)*y - 0.5)^2 + (sin(t)*x + cos(t)*y)^2 = 1;\n"
+            "  x^2 + y^2 = 2;\n  x - y = 0.25;\nend\n");
+  const Outcome named = run("normal-form " + quoted(file.string()));
+  ASSERT_EQ(named.status, 0) << named.err;
+  EXPECT_NE(named.out.find("_sum1 in"), std::string::npos) << named.out;
+  const Outcome expanded = run("normal-form --expand-powered-sums " + quoted(file.string()));
+  ASSERT_EQ(expanded.status, 0) << expanded.err;
+  EXPECT_EQ(expanded.out.find("_sum"), std::string::npos) << expanded.out;
+  std::size_t roots = 0;
+  for (const std::string options :
+       {"", "--expand-powered-sums", "--all-trigonometry-lps --expand-powered-sums"}) {
+    const Outcome r = solve(file, options);
+    ASSERT_EQ(r.status, 0) << options << ": " << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j.at("status"), "complete") << options;
+    EXPECT_EQ(j.at("variables"), json::array({"x", "y", "cos_t", "sin_t"})) << options;
+    for (const auto& sol : j.at("solutions")) EXPECT_EQ(sol.at("certified"), true) << options;
+    if (options.empty()) roots = j.at("solutions").size();
+    EXPECT_EQ(j.at("solutions").size(), roots) << options;
+  }
+  EXPECT_GE(roots, 1u);
+}
+
 TEST_F(Cli, NormalFormOfBadFile) {
   const fs::path file =
       write("bad.mbx", "Variables\n  x in [0, 1];\nConstraints\n  x + w = 1;\nend\n");

@@ -139,16 +139,23 @@ SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, Sol
   }
 }
 
-int run_solve(const std::string& file, const SolverOptions& base, const std::string& json_path,
-              bool table, const Persistence& persistence) {
-  const PolynomialSystem system = read_minibex_file(file);
+// How `solve` reads and relaxes a system besides SolverOptions.
+struct SolveSetup {
+  MinibexOptions reading;
+  bool all_trigonometry_lps = false;
+};
+
+int run_solve(const std::string& file, const SolverOptions& base, const SolveSetup& setup,
+              const std::string& json_path, bool table, const Persistence& persistence) {
+  const PolynomialSystem system = read_minibex_file(file, setup.reading);
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
   // No LPs on a cosine its sine fixes over the angle's domain (or the reverse): IBEX's
   // Directkin.bch (two angles over [-pi/2, pi/2]), one thread, two runs each way alternating,
   // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981).
-  options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
+  if (!setup.all_trigonometry_lps)
+    options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);
@@ -248,6 +255,9 @@ int fail(int code) {
   return code;
 }
 
+constexpr const char* kExpandPoweredSumsHelp =
+    "expand every power of a sum, instead of naming a squared sum over several variables "
+    "where the constraint is a sum of such squares";
 constexpr const char* kLpProductiveHelp =
     "after a box's first LP pass, only redo the LPs that narrowed their bound by this fraction of "
     "its width (0: all)";
@@ -294,11 +304,19 @@ int main(int argc, char** argv) {
                       "print a table of the solutions (angles in radians) instead of JSON");
   solve_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
+  SolveSetup setup;
+  bool expand_powered_sums = false;
+  solve_cmd->add_flag("--expand-powered-sums", expand_powered_sums, kExpandPoweredSumsHelp);
+  solve_cmd->add_flag("--all-trigonometry-lps", setup.all_trigonometry_lps,
+                      "also bound by LP an angle's cosine (sine) where its sine (cosine) is "
+                      "monotone over the domain");
 
   auto* normal_cmd =
       app.add_subcommand("normal-form", "print a Minibex system in the solver's normal form");
   std::string normal_file;
   normal_cmd->add_option("system", normal_file, "the system (Minibex)")->required();
+  bool normal_expand_powered_sums = false;
+  normal_cmd->add_flag("--expand-powered-sums", normal_expand_powered_sums, kExpandPoweredSumsHelp);
 
   auto* export_cmd =
       app.add_subcommand("export", "print the polynomial system of a grasp as Minibex");
@@ -374,7 +392,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*solve_cmd) {
-      return run_solve(file, options, json_path, table, persistence);
+      setup.reading.name_powered_sums = !expand_powered_sums;
+      return run_solve(file, options, setup, json_path, table, persistence);
     }
     if (*export_cmd) {
       const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
@@ -393,7 +412,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*normal_cmd) {
-      const NormalForm form = to_normal_form(read_minibex_file(normal_file));
+      MinibexOptions reading;
+      reading.name_powered_sums = !normal_expand_powered_sums;
+      const NormalForm form = to_normal_form(read_minibex_file(normal_file, reading));
       std::cout << to_minibex(form.system, "normal form of " + normal_file);
       return 0;
     }
