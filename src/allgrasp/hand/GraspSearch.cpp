@@ -20,14 +20,10 @@ std::vector<char> grasp_objectives(const HandModel& hand, const GraspFormulation
   for (const auto& v : formulation.fingers)
     for (int i = 0; i < 4; ++i) {
       const std::size_t c = v.cosine[i], s = v.sine[i];
-      if (c >= objectives.size() || s >= objectives.size()) continue;
       // A coupled pair is seen once per joint: one of the two left out is enough.
-      if (!objectives[c] || !objectives[s]) continue;
-      const Interval& range = hand.fingers[v.finger].limits[i];
-      if (sine_monotone_over(range))
-        objectives[c] = 0;
-      else if (cosine_monotone_over(range))
-        objectives[s] = 0;
+      if (c < objectives.size() && s < objectives.size() && (!objectives[c] || !objectives[s]))
+        continue;
+      leave_out_redundant_trigonometry(objectives, c, s, hand.fingers[v.finger].limits[i]);
     }
   return objectives;
 }

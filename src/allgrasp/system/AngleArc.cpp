@@ -127,20 +127,25 @@ bool monotone_over(const Interval& range, double phase) {
 bool sine_monotone_over(const Interval& range) { return monotone_over(range, 0); }
 bool cosine_monotone_over(const Interval& range) { return monotone_over(range, M_PI / 2); }
 
+bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t cosine,
+                                      std::size_t sine, const Interval& range) {
+  if (cosine >= objectives.size() || sine >= objectives.size()) return false;
+  if (sine_monotone_over(range))
+    objectives[cosine] = 0;
+  else if (cosine_monotone_over(range))
+    objectives[sine] = 0;
+  else
+    return false;
+  return true;
+}
+
 std::vector<char> objectives_without_redundant_trigonometry(const PolynomialSystem& system) {
   std::vector<char> objectives(system.original_count(), 1);
   bool any = false;
-  for (const auto& a : system.angles()) {
-    const auto c = static_cast<std::size_t>(a.cosine), s = static_cast<std::size_t>(a.sine);
-    if (c >= objectives.size() || s >= objectives.size()) continue;
-    if (sine_monotone_over(a.domain))
-      objectives[c] = 0;
-    else if (cosine_monotone_over(a.domain))
-      objectives[s] = 0;
-    else
-      continue;
-    any = true;
-  }
+  for (const auto& a : system.angles())
+    if (leave_out_redundant_trigonometry(objectives, static_cast<std::size_t>(a.cosine),
+                                         static_cast<std::size_t>(a.sine), a.domain))
+      any = true;
   if (!any) objectives.clear();
   return objectives;
 }

@@ -36,6 +36,13 @@ Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Int
 bool sine_monotone_over(const Interval& range);
 bool cosine_monotone_over(const Interval& range);
 
+// For an angle with cosine and sine at `cosine` and `sine` in `objectives` (one entry per
+// original variable, LinearRelaxationContractor::Options::objectives) and its range: clears the
+// cosine's entry where the sine is monotone over the range, else the sine's where the cosine
+// is. False when neither is (nothing cleared).
+bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t cosine,
+                                      std::size_t sine, const Interval& range);
+
 // Per original variable of `system`, whether an LP should bound it
 // (LinearRelaxationContractor::Options::objectives): 0 for the cosine of an angle whose sine is
 // monotone over its domain, since c^2 + s^2 = 1 and the sign of c over the domain give c's

@@ -6,8 +6,9 @@
 // `lhs = rhs`, `<=`, `>=` over + - * / ^ with integer exponents, parentheses, sqr(e), pi and
 // interval constants [a, b]. Angles: cos(t) and sin(t) of a variable t are replaced by new
 // variables c, s with c^2 + s^2 = 1 and t's domain turned into the exact arc; cos and sin of a
-// constant are constants. A power of a sum over several variables gets an auxiliary variable
-// for the sum (MinibexOptions::name_powered_sums). Anything else (sin of an expression, exp,
+// constant are constants. A power of a nonlinear sum over several bounded variables gets an
+// auxiliary variable for the sum where the constraint is a sum of such even powers of one sign
+// (MinibexOptions::name_powered_sums). Anything else (sin of an expression, exp,
 // loops, functions) is refused with an InputError naming the file, the line and the construct.
 #pragma once
 
@@ -24,8 +25,10 @@ struct MinibexOptions {
   std::size_t max_terms = 1'000'000;
   // Refuse exponents above this.
   int max_exponent = 10'000;
-  // Write a power of a sum over several bounded variables, (a + b x + c y)^n, as u^n with an
-  // auxiliary variable u and the equation u = a + b x + c y, instead of expanding it.
+  // Write a power of a sum of degree 2 or more over several bounded variables, (a + b x y +
+  // c z)^n, as u^n with an auxiliary variable u and the equation u = a + b x y + c z, instead of
+  // expanding it, where the constraint is a sum of such even powers with coefficients of one
+  // sign (elsewhere, and for linear or one-variable sums, it is expanded).
   bool name_powered_sums = true;
 };
 
