@@ -102,8 +102,7 @@ int main(int argc, char** argv) {
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
       // As `allgrasp solve` does.
-      if (!all_trigonometry_lps)
-        options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
+      if (!all_trigonometry_lps) options.relaxation_angles = form.system.angles();
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });

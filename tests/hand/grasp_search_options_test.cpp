@@ -10,6 +10,7 @@
 #include "allgrasp/hand/PlantedGrasp.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/Propagation.hpp"
+#include "allgrasp/system/AngleArc.hpp"
 #include "allgrasp/system/NormalForm.hpp"
 #include "support/random.hpp"
 
@@ -41,35 +42,43 @@ Surface surface_with_range(double lo, double hi) {
   return s;
 }
 
-TEST(GraspSearchOptions, SurfacesLeaveOutTheLpsOfTheCosineWhereTheSineFixesTheAngle) {
+TEST(GraspSearchOptions, SurfacesListEveryJointForTheLpsToLeaveOut) {
   const Surface s = surface_with_range(-90, 0);
   ASSERT_EQ(s.formulation.expected_dimension, 2);
   const SolverOptions o = grasp_search_options(s.hand, s.grasp, s.formulation, {});
-  ASSERT_EQ(o.relaxation_objectives.size(), s.formulation.system.original_count());
-  int left_out = 0;
-  for (char b : o.relaxation_objectives) left_out += !b;
-  // The MA-I ranges make every angle a function of its sine: 16 cosines, nothing else, not the
-  // pose.
-  EXPECT_EQ(left_out, 16);
+  EXPECT_TRUE(o.relaxation_objectives.empty());
+  ASSERT_EQ(o.relaxation_angles.size(), 16u);
+  std::size_t k = 0;
   for (const auto& v : s.formulation.fingers)
-    for (int i = 0; i < 4; ++i) {
-      EXPECT_FALSE(o.relaxation_objectives[v.cosine[i]]);
-      EXPECT_TRUE(o.relaxation_objectives[v.sine[i]]);
+    for (int i = 0; i < 4; ++i, ++k) {
+      const AngleVariable& a = o.relaxation_angles[k];
+      EXPECT_EQ(a.cosine, v.cosine[i]);
+      EXPECT_EQ(a.sine, v.sine[i]);
+      EXPECT_EQ(a.domain.lo(), s.hand.fingers[v.finger].limits[i].lo());
+      EXPECT_EQ(a.domain.hi(), s.hand.fingers[v.finger].limits[i].hi());
+      // Joint variables only, never the pose (the formulation's first nine).
+      EXPECT_GE(a.cosine, 9);
+      EXPECT_GE(a.sine, 9);
     }
-  for (int k = 0; k < 9; ++k) EXPECT_TRUE(o.relaxation_objectives[k]);
 }
 
-TEST(GraspSearchOptions, OtherRangesLeaveOutTheSineOrNoLp) {
-  // [-120, 60]: neither monotone; [60, 120] and [-92, 0]: the cosine is, the sine is not.
+TEST(GraspSearchOptions, TheLpsLeaveOutTheCosineOrSineTheJointsRangeAllows) {
+  // At the start each box is the joints' whole range. [-90, 0] and [-15, 15]: the sine is
+  // monotone, the cosine's LPs go; [-120, 60]: neither; [60, 120] and [-92, 0]: the cosine.
   for (auto [lo, hi, cosine_lp, sine_lp] :
-       {std::tuple{-120.0, 60.0, true, true}, std::tuple{60.0, 120.0, true, false},
-        std::tuple{-92.0, 0.0, true, false}}) {
+       {std::tuple{-90.0, 0.0, false, true}, std::tuple{-120.0, 60.0, true, true},
+        std::tuple{60.0, 120.0, true, false}, std::tuple{-92.0, 0.0, true, false}}) {
     const Surface s = surface_with_range(lo, hi);
     const SolverOptions o = grasp_search_options(s.hand, s.grasp, s.formulation, {});
     const FingerVariables& v = s.formulation.fingers[0];
     ASSERT_EQ(v.finger, 0) << "the grasp's first contact is no longer the hand's first finger";
-    EXPECT_EQ(bool(o.relaxation_objectives[v.cosine[1]]), cosine_lp) << lo << " " << hi;
-    EXPECT_EQ(bool(o.relaxation_objectives[v.sine[1]]), sine_lp) << lo << " " << hi;
+    std::vector<char> objectives(s.formulation.system.original_count(), 1);
+    for (const auto& a : o.relaxation_angles)
+      leave_out_redundant_trigonometry(objectives, a.cosine, a.sine, a.domain);
+    EXPECT_EQ(bool(objectives[v.cosine[1]]), cosine_lp) << lo << " " << hi;
+    EXPECT_EQ(bool(objectives[v.sine[1]]), sine_lp) << lo << " " << hi;
+    EXPECT_FALSE(objectives[v.cosine[0]]);  // [-15, 15]
+    EXPECT_TRUE(objectives[v.sine[0]]);
   }
 }
 
@@ -96,7 +105,9 @@ TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
       plant_grasp(hand, rng, 4, {{hand.fingers[0].name, 3, 4}, {hand.fingers[1].name, 3, 4}});
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 0);
-  EXPECT_TRUE(grasp_search_options(hand, p.grasp, f, {}).relaxation_objectives.empty());
+  const SolverOptions o = grasp_search_options(hand, p.grasp, f, {});
+  EXPECT_TRUE(o.relaxation_objectives.empty());
+  EXPECT_TRUE(o.relaxation_angles.empty());
 }
 
 }  // namespace

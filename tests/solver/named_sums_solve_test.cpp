@@ -60,10 +60,10 @@ TEST(NamedSums, IbexDirectkinIsComplete) {
   SolverOptions options;
   options.time_limit = 400;
   options.threads = 2;
-  // As `allgrasp solve` runs it: no LPs on the cosines of its two half-turn angles.
-  options.relaxation_objectives = objectives_without_redundant_trigonometry(system);
-  ASSERT_EQ(
-      std::count(options.relaxation_objectives.begin(), options.relaxation_objectives.end(), 0), 2);
+  // As `allgrasp solve` runs it: each box leaves out the LPs of a cosine or sine of its two
+  // angles that the other one fixes.
+  options.relaxation_angles = system.angles();
+  ASSERT_EQ(options.relaxation_angles.size(), 2u);
   const SolveResult result = test::solve_system(system, options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);
   ASSERT_EQ(result.solutions.size(), 2u);

@@ -110,5 +110,64 @@ TEST(RelaxationObjectives, AVariableLeftOutIsNotBoundedByLps) {
   EXPECT_THROW(LinearRelaxationContractor(lifted, options), std::invalid_argument);
 }
 
+// A planar two-link arm written with its absolute angles over a full turn: two postures.
+constexpr const char* kTwoLinkArm = R"(Variables
+  a in [0, 6.3]; b in [0, 6.3];
+Constraints
+  cos(a) + 0.8*cos(b) = 1.1;
+  sin(a) + 0.8*sin(b) = 0.9;
+end)";
+
+TEST(RelaxationAngles, ABoxWithinAQuarterLeavesOutTheFlatterOne) {
+  const PolynomialSystem system = read_minibex(kTwoLinkArm);
+  ASSERT_EQ(system.angles().size(), 2u);
+  const LiftedSystem lifted = lift(to_normal_form(system));
+  const AngleVariable& a = system.angles()[0];
+  LinearRelaxationContractor::Options options;
+  options.angles = system.angles();
+  // Over the whole turn neither can go: the same LPs with the angles as without.
+  {
+    LinearRelaxationContractor all(lifted), per_box(lifted, options);
+    Box x = lifted.initial_box(), y = x;
+    all.contract(x);
+    per_box.contract(y);
+    EXPECT_EQ(per_box.statistics().lp_solved, all.statistics().lp_solved);
+  }
+  // a within [0.1, 0.45]: the cosine is the flatter, its LPs go; bounds stay sound.
+  Box start = lifted.initial_box();
+  start[a.cosine] = Interval(std::cos(0.45), std::cos(0.1));
+  start[a.sine] = Interval(std::sin(0.1), std::sin(0.45));
+  lifted.complete(start);
+  LinearRelaxationContractor all(lifted), per_box(lifted, options);
+  Box x = start, y = start;
+  all.contract(x);
+  per_box.contract(y);
+  EXPECT_LT(per_box.statistics().lp_solved, all.statistics().lp_solved);
+  EXPECT_EQ(y[a.cosine].lo(), start[a.cosine].lo());
+  EXPECT_EQ(y[a.cosine].hi(), start[a.cosine].hi());
+
+  options.angles[0].cosine = static_cast<int>(lifted.original_count);
+  EXPECT_THROW(LinearRelaxationContractor(lifted, options), std::invalid_argument);
+}
+
+TEST(RelaxationAngles, SameCertifiedSolutionsWithFewerLps) {
+  const PolynomialSystem system = read_minibex(kTwoLinkArm);
+  const LiftedSystem lifted = lift(to_normal_form(system));
+  SolverOptions all, per_box;
+  per_box.relaxation_angles = system.angles();
+  const SolveResult a = solve(lifted, all), b = solve(lifted, per_box);
+  ASSERT_EQ(a.status, SolveStatus::kComplete);
+  ASSERT_EQ(b.status, SolveStatus::kComplete);
+  ASSERT_EQ(a.solutions.size(), 2u);
+  ASSERT_EQ(b.solutions.size(), 2u);
+  for (const auto& s : b.solutions) {
+    EXPECT_TRUE(s.certified) << s.box;
+    EXPECT_TRUE(std::any_of(a.solutions.begin(), a.solutions.end(), [&](const auto& t) {
+      return t.box.intersects(s.box);
+    })) << s.box;
+  }
+  EXPECT_LT(b.statistics.lp_solved, a.statistics.lp_solved);
+}
+
 }  // namespace
 }  // namespace allgrasp

@@ -1,10 +1,9 @@
-// Which trigonometric variables the LPs may leave out (objectives_without_redundant_trigonometry).
+// Which trigonometric variables the LPs may leave out (redundant_trigonometry).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "allgrasp/system/AngleArc.hpp"
-#include "allgrasp/system/MinibexReader.hpp"
 
 namespace allgrasp {
 namespace {
@@ -23,32 +22,31 @@ TEST(AngleObjectives, MonotoneRanges) {
   EXPECT_FALSE(sine_monotone_over(Interval::entire()));
 }
 
-TEST(AngleObjectives, CosineOrSineLeftOutPerAngle) {
-  const PolynomialSystem s = read_minibex(R"(Variables
-  x in [-1, 1]; p in [-1.570796327, 1.570796327]; q in [0.5, 3]; r in [0, 6.3];
-Constraints
-  x*cos(p) + sin(q) + cos(r)*sin(r) + sin(p)*cos(q) + sin(r) = 0.5;
-end)");
-  ASSERT_EQ(s.angles().size(), 3u);
-  const std::vector<char> objectives = objectives_without_redundant_trigonometry(s);
-  ASSERT_EQ(objectives.size(), s.original_count());
-  EXPECT_EQ(objectives[0], 1);                     // x
-  EXPECT_EQ(objectives[s.angles()[0].cosine], 0);  // p: the sine is monotone
-  EXPECT_EQ(objectives[s.angles()[0].sine], 1);
-  EXPECT_EQ(objectives[s.angles()[1].cosine], 1);  // q: only the cosine is
-  EXPECT_EQ(objectives[s.angles()[1].sine], 0);
-  EXPECT_EQ(objectives[s.angles()[2].cosine], 1);  // r: a full turn, neither
-  EXPECT_EQ(objectives[s.angles()[2].sine], 1);
+TEST(AngleObjectives, TheFlatterOfTwoMonotoneOnesIsLeftOut) {
+  using R = RedundantTrigonometry;
+  EXPECT_EQ(redundant_trigonometry(Interval(-M_PI / 2, M_PI / 2)), R::kCosine);  // sine only
+  EXPECT_EQ(redundant_trigonometry(Interval(0.5, 3)), R::kSine);                 // cosine only
+  EXPECT_EQ(redundant_trigonometry(Interval(0, 6.3)), R::kNeither);              // a full turn
+  EXPECT_EQ(redundant_trigonometry(Interval(-1, 1.8)), R::kNeither);             // across 0, pi/2
+  // Both monotone: near 0 the cosine is flat, near pi/2 the sine.
+  EXPECT_EQ(redundant_trigonometry(Interval(0.1, 0.3)), R::kCosine);
+  EXPECT_EQ(redundant_trigonometry(Interval(1.3, 1.5)), R::kSine);
+  EXPECT_EQ(redundant_trigonometry(Interval(3.3, 3.5)), R::kCosine);  // just past pi
+  EXPECT_EQ(redundant_trigonometry(Interval(-1.5, -1.3)), R::kSine);
+  EXPECT_EQ(redundant_trigonometry(Interval(0, M_PI / 2)), R::kCosine);  // a tie
+  EXPECT_EQ(redundant_trigonometry(Interval(-M_PI / 2, 0)), R::kCosine);
 }
 
-TEST(AngleObjectives, NothingToLeaveOutGivesAnEmptyMask) {
-  EXPECT_TRUE(objectives_without_redundant_trigonometry(
-                  read_minibex("Variables x in [-1, 1]; t in [0, 6.3];\n"
-                               "Constraints x*cos(t) + sin(t) = 0.5; end"))
-                  .empty());
-  EXPECT_TRUE(objectives_without_redundant_trigonometry(
-                  read_minibex("Variables x in [-1, 1];\nConstraints x^2 = 0.5; end"))
-                  .empty());
+TEST(AngleObjectives, AtMostOneOfAPairIsLeftOut) {
+  std::vector<char> objectives(4, 1);
+  EXPECT_TRUE(leave_out_redundant_trigonometry(objectives, 1, 2, Interval(0.1, 0.3)));
+  EXPECT_EQ(objectives, (std::vector<char>{1, 0, 1, 1}));
+  // The same pair again (a coupled joint), over a range where the sine would go: kept.
+  EXPECT_FALSE(leave_out_redundant_trigonometry(objectives, 1, 2, Interval(1.3, 1.5)));
+  EXPECT_EQ(objectives, (std::vector<char>{1, 0, 1, 1}));
+  EXPECT_FALSE(leave_out_redundant_trigonometry(objectives, 0, 3, Interval(0, 6.3)));
+  EXPECT_FALSE(leave_out_redundant_trigonometry(objectives, 0, 4, Interval(0.1, 0.3)));
+  EXPECT_EQ(objectives, (std::vector<char>{1, 0, 1, 1}));
 }
 
 }  // namespace

@@ -151,11 +151,12 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
-  // No LPs on a cosine its sine fixes over the angle's domain (or the reverse): IBEX's
+  // No LPs on a cosine its sine fixes over the box's arc of the angle (or the reverse): IBEX's
   // Directkin.bch (two angles over [-pi/2, pi/2]), one thread, two runs each way alternating,
-  // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981).
-  if (!setup.all_trigonometry_lps)
-    options.relaxation_objectives = objectives_without_redundant_trigonometry(form.system);
+  // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981) when judged once over
+  // the domain; box by box Kin1.bch (six angles over a full turn, where the domain allows
+  // neither) 0.19 and 0.20 s against 0.31 and 0.31 s (31 boxes, 833 LPs against 1 388).
+  if (!setup.all_trigonometry_lps) options.relaxation_angles = form.system.angles();
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);

@@ -10,22 +10,17 @@ namespace allgrasp {
 
 namespace {
 
-// Per original variable, whether the LPs bound it (LinearRelaxationContractor::Options::
-// objectives): a joint whose range makes its angle a function of the sine has its cosine left
-// out (propagation through c^2 + s^2 = 1 and the cosine's sign over the range bounds it
-// exactly from the sine's bounds), otherwise the sine if the cosine is monotone there.
-std::vector<char> grasp_objectives(const HandModel& hand, const GraspFormulation& formulation) {
-  // The joints' cosines and sines are original variables, which come first (GraspFormulation).
-  std::vector<char> objectives(formulation.system.original_count(), 1);
+// The joints as angles for the LP contractor (LinearRelaxationContractor::Options::angles):
+// each joint's cosine and sine, original variables (GraspFormulation), over its limits. A
+// coupled pair is listed once per joint; the contractor leaves out at most one of the two.
+std::vector<AngleVariable> grasp_angles(const HandModel& hand,
+                                        const GraspFormulation& formulation) {
+  std::vector<AngleVariable> angles;
   for (const auto& v : formulation.fingers)
-    for (int i = 0; i < 4; ++i) {
-      const std::size_t c = v.cosine[i], s = v.sine[i];
-      // A coupled pair is seen once per joint: one of the two left out is enough.
-      if (c < objectives.size() && s < objectives.size() && (!objectives[c] || !objectives[s]))
-        continue;
-      leave_out_redundant_trigonometry(objectives, c, s, hand.fingers[v.finger].limits[i]);
-    }
-  return objectives;
+    for (int i = 0; i < 4; ++i)
+      angles.push_back({hand.fingers[v.finger].name + " joint " + std::to_string(i + 1),
+                        hand.fingers[v.finger].limits[i], v.cosine[i], v.sine[i]});
+  return angles;
 }
 
 }  // namespace
@@ -78,9 +73,13 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // sigma 0.1 21.3 against 32.1 s (423 boxes against 405); a slice of grasp-4contacts (o1_z in
   // [-0.09, -0.07]), one thread, 19.4 and 19.1 against 27.2 and 26.7 s. Not for isolated
   // grasps, where the LPs' strength counts: grasp-points 5.6 against 4.8 s (29 boxes against
-  // 23).
+  // 23). Judged box by box over the box's arc of each joint (the flatter of cosine and sine
+  // where both are monotone) rather than once over its limits: two threads, one after the
+  // other, grasp-4contacts 243 against 254 s (2 485 boxes, 339 575 LPs against 2 535, 352 990);
+  // grasp-curve 199 boxes, 31 450 LPs against 205, 32 700, in 23.2-27.3 s against 23.7-26.2 s
+  // (four runs each, alternating: the same within the noise).
   if (formulation.expected_dimension > 0)
-    options.relaxation_objectives = grasp_objectives(hand, formulation);
+    options.relaxation_angles = grasp_angles(hand, formulation);
   return options;
 }
 

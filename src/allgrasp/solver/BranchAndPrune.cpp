@@ -355,6 +355,7 @@ LinearRelaxationContractor::Options relaxation_options(const SolverOptions& opti
   o.objective_bases = options.relaxation_objective_bases;
   o.dantzig_pricing = options.relaxation_dantzig_pricing;
   o.objectives = options.relaxation_objectives;
+  o.angles = options.relaxation_angles;
   return o;
 }
 

@@ -42,6 +42,10 @@ struct SolverOptions {
   // LinearRelaxationContractor::Options::objectives: per original variable, whether the LPs
   // minimise and maximise it (empty: all; grasps leave out joint cosines or sines).
   std::vector<char> relaxation_objectives;
+  // LinearRelaxationContractor::Options::angles: angles whose cosine's or sine's LPs each box
+  // may leave out (solve passes the system's angles; grasps with curves or surfaces their
+  // joints).
+  std::vector<AngleVariable> relaxation_angles;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "allgrasp/solver/SafeBound.hpp"
+#include "allgrasp/system/AngleArc.hpp"
 
 namespace allgrasp {
 
@@ -76,6 +77,11 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
     throw std::invalid_argument(
         "LinearRelaxationContractor: objectives must have one entry per "
         "original variable");
+  for (const AngleVariable& a : options_.angles)
+    if (a.cosine < 0 || a.sine < 0 || a.cosine >= static_cast<int>(system.original_count) ||
+        a.sine >= static_cast<int>(system.original_count))
+      throw std::invalid_argument(
+          "LinearRelaxationContractor: an angle's cosine and sine must be original variables");
   if (options_.dantzig_pricing) {
     ClpDualRowDantzig dantzig;  // CLP keeps a copy
     lp_->setDualRowPivotAlgorithm(dantzig);
@@ -198,6 +204,17 @@ void LinearRelaxationContractor::contract(Box& box) {
       if (x[j] >= box[j].hi() - tolerance) at_upper[j] = 1;
     }
   };
+  std::vector<char> objectives = options_.objectives;
+  if (!options_.angles.empty()) {
+    if (objectives.empty()) objectives.assign(static_cast<std::size_t>(count), 1);
+    for (const AngleVariable& a : options_.angles) {
+      Interval range = angle_enclosure(box[a.cosine], box[a.sine], a.domain);
+      if (a.domain.is_bounded()) range = intersect(range, a.domain);
+      if (range.is_empty()) continue;  // no angle of the range in the box: its LP says so
+      leave_out_redundant_trigonometry(objectives, static_cast<std::size_t>(a.cosine),
+                                       static_cast<std::size_t>(a.sine), range);
+    }
+  }
   const bool choosy = options_.productive_fraction > 0;
   if (choosy && productive_.size() != static_cast<std::size_t>(2 * count))
     productive_.assign(static_cast<std::size_t>(2 * count), 1);
@@ -209,7 +226,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     const int k = step % count;
     const int direction = step < count ? 1 : -1;
     if (box[k].width() == 0) continue;  // a point cannot shrink
-    if (!options_.objectives.empty() && !options_.objectives[k]) continue;
+    if (!objectives.empty() && !objectives[k]) continue;
     const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
     if (choosy && !productive_[slot]) continue;
     if (direction > 0 ? at_lower[k] : at_upper[k]) {

@@ -51,6 +51,12 @@ class LinearRelaxationContractor : public Contractor {
     // its sine over a range where the sine is monotone) can be left out; leaving LPs out only
     // weakens the contraction, it never loses a solution.
     std::vector<char> objectives;
+    // Angles whose cosine and sine are original variables, with their ranges: on each box, the
+    // LPs of the one that propagation bounds from the other over the box's arc are left out
+    // (redundant_trigonometry, over the angles of the box's cosine and sine within the range),
+    // unless `objectives` leaves out one of the two already. Box by box rather than once over
+    // the range: a full turn [0, 2 pi] allows neither at the start, but each of its quarters one.
+    std::vector<AngleVariable> angles;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}

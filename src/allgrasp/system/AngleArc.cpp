@@ -127,27 +127,36 @@ bool monotone_over(const Interval& range, double phase) {
 bool sine_monotone_over(const Interval& range) { return monotone_over(range, 0); }
 bool cosine_monotone_over(const Interval& range) { return monotone_over(range, M_PI / 2); }
 
+RedundantTrigonometry redundant_trigonometry(const Interval& range) {
+  const bool sine = sine_monotone_over(range), cosine = cosine_monotone_over(range);
+  if (sine && cosine) {
+    // (A tie, a range centred on an odd multiple of pi/4, goes to the cosine, whatever the
+    // last bits of the two values.)
+    const double middle = range.mid();
+    return std::fabs(std::sin(middle)) > std::fabs(std::cos(middle)) + 1e-9
+               ? RedundantTrigonometry::kSine
+               : RedundantTrigonometry::kCosine;
+  }
+  if (sine) return RedundantTrigonometry::kCosine;
+  if (cosine) return RedundantTrigonometry::kSine;
+  return RedundantTrigonometry::kNeither;
+}
+
 bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t cosine,
                                       std::size_t sine, const Interval& range) {
   if (cosine >= objectives.size() || sine >= objectives.size()) return false;
-  if (sine_monotone_over(range))
-    objectives[cosine] = 0;
-  else if (cosine_monotone_over(range))
-    objectives[sine] = 0;
-  else
-    return false;
-  return true;
-}
-
-std::vector<char> objectives_without_redundant_trigonometry(const PolynomialSystem& system) {
-  std::vector<char> objectives(system.original_count(), 1);
-  bool any = false;
-  for (const auto& a : system.angles())
-    if (leave_out_redundant_trigonometry(objectives, static_cast<std::size_t>(a.cosine),
-                                         static_cast<std::size_t>(a.sine), a.domain))
-      any = true;
-  if (!any) objectives.clear();
-  return objectives;
+  if (!objectives[cosine] || !objectives[sine]) return false;
+  switch (redundant_trigonometry(range)) {
+    case RedundantTrigonometry::kCosine:
+      objectives[cosine] = 0;
+      return true;
+    case RedundantTrigonometry::kSine:
+      objectives[sine] = 0;
+      return true;
+    case RedundantTrigonometry::kNeither:
+      break;
+  }
+  return false;
 }
 
 }  // namespace allgrasp

@@ -36,18 +36,20 @@ Interval angle_enclosure(const Interval& cosine, const Interval& sine, const Int
 bool sine_monotone_over(const Interval& range);
 bool cosine_monotone_over(const Interval& range);
 
+// Which of an angle's cosine and sine propagation bounds exactly from the other over the angles
+// of `range` (through c^2 + s^2 = 1 and the other's sign there), so that an LP on it adds
+// little: the cosine where only the sine is monotone, the sine where only the cosine is, and
+// where both are the flatter of the two at the range's middle (the cosine nearer 0 or pi, the
+// sine nearer pi/2 or 3 pi/2): there the other one's bounds fix it tightly, while bounding the
+// steeper one from the flatter magnifies the flatter one's slack.
+enum class RedundantTrigonometry { kNeither, kCosine, kSine };
+RedundantTrigonometry redundant_trigonometry(const Interval& range);
+
 // For an angle with cosine and sine at `cosine` and `sine` in `objectives` (one entry per
 // original variable, LinearRelaxationContractor::Options::objectives) and its range: clears the
-// cosine's entry where the sine is monotone over the range, else the sine's where the cosine
-// is. False when neither is (nothing cleared).
+// entry of the one redundant_trigonometry names. False when it names neither, or when one of
+// the two is cleared already (a pair listed twice, as coupled joints are): nothing cleared.
 bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t cosine,
                                       std::size_t sine, const Interval& range);
-
-// Per original variable of `system`, whether an LP should bound it
-// (LinearRelaxationContractor::Options::objectives): 0 for the cosine of an angle whose sine is
-// monotone over its domain, since c^2 + s^2 = 1 and the sign of c over the domain give c's
-// bounds exactly from s's (propagation does it), or else for the sine where the cosine is; 1
-// otherwise. Empty when no angle allows either.
-std::vector<char> objectives_without_redundant_trigonometry(const PolynomialSystem& system);
 
 }  // namespace allgrasp
