@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
       // As `allgrasp solve` does.
-      if (!all_trigonometry_lps) options.relaxation_angles = form.system.angles();
+      if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "allgrasp/system/AngleArc.hpp"
+#include "allgrasp/system/MinibexReader.hpp"
 
 namespace allgrasp {
 namespace {
@@ -47,6 +48,31 @@ TEST(AngleObjectives, AtMostOneOfAPairIsLeftOut) {
   EXPECT_FALSE(leave_out_redundant_trigonometry(objectives, 0, 3, Interval(0, 6.3)));
   EXPECT_FALSE(leave_out_redundant_trigonometry(objectives, 0, 4, Interval(0.1, 0.3)));
   EXPECT_EQ(objectives, (std::vector<char>{1, 0, 1, 1}));
+}
+
+TEST(AngleObjectives, UnitCirclesCountAsAngles) {
+  const PolynomialSystem s = read_minibex(R"(Variables
+  c in [-1, 1]; s in [-1, 1]; u in [-2, 2]; v in [-2, 2]; w in [-2, 2]; t in [0, 1];
+  p in [-1, 1]; q in [-1, 1];
+Constraints
+  c^2 + s^2 = 1;       // a circle
+  u^2 + v^2 = 2;       // radius sqrt(2): not
+  2*p^2 + 2*q^2 = 2;   // a circle, scaled
+  u^2 + w^2 = 1;       // a circle, but u is taken by none yet: counts
+  c^2 + w^2 = 1;       // c and w are taken
+  c*s + u + w*cos(t) = 0.5;
+end)");
+  const std::vector<AngleVariable> pairs = trigonometric_pairs(s);
+  ASSERT_EQ(pairs.size(), 4u);
+  EXPECT_EQ(pairs[0].name, "t");  // the system's own angle first
+  const auto index = [&](const char* name) { return *s.find(name); };
+  EXPECT_EQ(pairs[1].cosine, index("c"));
+  EXPECT_EQ(pairs[1].sine, index("s"));
+  EXPECT_FALSE(pairs[1].domain.is_bounded());
+  EXPECT_EQ(pairs[2].cosine, index("p"));
+  EXPECT_EQ(pairs[2].sine, index("q"));
+  EXPECT_EQ(pairs[3].cosine, index("u"));
+  EXPECT_EQ(pairs[3].sine, index("w"));
 }
 
 }  // namespace

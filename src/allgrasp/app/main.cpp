@@ -156,7 +156,7 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
   // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981) when judged once over
   // the domain; box by box Kin1.bch (six angles over a full turn, where the domain allows
   // neither) 0.19 and 0.20 s against 0.31 and 0.31 s (31 boxes, 833 LPs against 1 388).
-  if (!setup.all_trigonometry_lps) options.relaxation_angles = form.system.angles();
+  if (!setup.all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);

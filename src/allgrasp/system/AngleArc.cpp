@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "allgrasp/interval/Rounding.hpp"
 
@@ -157,6 +159,54 @@ bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t
       break;
   }
   return false;
+}
+
+namespace {
+
+// (x, y) when the constraint is a (x^2 + y^2 - 1) = 0 with a a nonzero number.
+std::optional<std::pair<int, int>> unit_circle(const Constraint& c) {
+  if (c.relation != Relation::kEqual || c.polynomial.size() != 3) return std::nullopt;
+  std::vector<int> squared;
+  Interval coefficient, constant;
+  bool has_constant = false;
+  for (const auto& [monomial, a] : c.polynomial.terms()) {
+    if (!(a.lo() == a.hi()) || a.lo() == 0) return std::nullopt;  // point coefficients only
+    if (monomial.is_constant()) {
+      constant = a;
+      has_constant = true;
+      continue;
+    }
+    const auto& factors = monomial.factors();
+    if (factors.size() != 1 || factors[0].second != 2) return std::nullopt;
+    if (!squared.empty() && !(a.lo() == coefficient.lo())) return std::nullopt;
+    coefficient = a;
+    squared.push_back(factors[0].first);
+  }
+  if (squared.size() != 2 || !has_constant || !(constant.lo() == -coefficient.lo()))
+    return std::nullopt;
+  return std::pair{squared[0], squared[1]};
+}
+
+}  // namespace
+
+std::vector<AngleVariable> trigonometric_pairs(const PolynomialSystem& system) {
+  std::vector<AngleVariable> pairs = system.angles();
+  const int originals = static_cast<int>(system.original_count());
+  std::vector<char> used(system.size(), 0);
+  for (const auto& a : pairs) {
+    if (a.cosine >= 0 && a.cosine < static_cast<int>(used.size())) used[a.cosine] = 1;
+    if (a.sine >= 0 && a.sine < static_cast<int>(used.size())) used[a.sine] = 1;
+  }
+  for (const auto& c : system.constraints()) {
+    const auto circle = unit_circle(c);
+    if (!circle) continue;
+    const auto [x, y] = *circle;
+    if (x >= originals || y >= originals || used[x] || used[y]) continue;
+    used[x] = used[y] = 1;
+    pairs.push_back({"atan2(" + system.variable(y).name + ", " + system.variable(x).name + ")",
+                     Interval::entire(), x, y});
+  }
+  return pairs;
 }
 
 }  // namespace allgrasp

@@ -52,4 +52,11 @@ RedundantTrigonometry redundant_trigonometry(const Interval& range);
 bool leave_out_redundant_trigonometry(std::vector<char>& objectives, std::size_t cosine,
                                       std::size_t sine, const Interval& range);
 
+// The cosine-sine pairs of `system` for LinearRelaxationContractor::Options::angles: its angles,
+// and every pair of original variables (x, y) that an equation x^2 + y^2 = 1 (times any
+// nonzero factor) puts on the unit circle, as an angle atan2(y, x) of any range, when neither
+// is a cosine or sine already nor in an earlier pair. (Inverse kinematics written with explicit
+// cosines and sines, as kin1 is, then leaves out LPs as its angle form does.)
+std::vector<AngleVariable> trigonometric_pairs(const PolynomialSystem& system);
+
 }  // namespace allgrasp
