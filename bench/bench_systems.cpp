@@ -5,7 +5,8 @@
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
 //                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
-//                 [--expand-powered-sums] [--all-trigonometry-lps] [--expect Kin1.bch=16 ...]
+//                 [--expand-powered-sums] [--all-trigonometry-lps] [--steepest-edge]
+//                 [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
 #include <cstdio>
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   bool split_by_smear = false;
   bool objective_bases = true;
   bool graph_boxes = true;
+  bool steepest_edge = false;
   MinibexOptions reading;
   bool all_trigonometry_lps = false;
   double sigma = allgrasp::SolverOptions{}.sigma;
@@ -61,6 +63,8 @@ int main(int argc, char** argv) {
       objective_bases = false;
     } else if (a == "--no-graph-boxes") {
       graph_boxes = false;
+    } else if (a == "--steepest-edge") {
+      steepest_edge = true;
     } else if (a == "--all-trigonometry-lps") {
       all_trigonometry_lps = true;
     } else if (a == "--expand-powered-sums") {
@@ -101,6 +105,7 @@ int main(int argc, char** argv) {
       options.min_reduction = min_reduction;
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
+      options.relaxation_dantzig_pricing = !steepest_edge;
       // As `allgrasp solve` does.
       if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
       const SolveResult r = solve(lifted, options);

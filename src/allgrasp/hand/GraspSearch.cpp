@@ -58,13 +58,13 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // boxes, 55 635 LPs), 0.02 255 s (723, 62 532), 0.05 340 s (903, 72 975), all LPs 359 s
   // (359 boxes, 82 190 LPs).
   options.relaxation_productive_fraction = kGraspProductiveFraction;
-  // Dantzig's leaving-row rule in the dual simplex: the same boxes and LPs, in less time where
-  // the LPs are degenerate. Two threads, one after the other, against steepest edge: a generic
+  // Dantzig's leaving-row rule in the dual simplex (now the default of every search): the same
+  // boxes and LPs, in less time where the LPs are degenerate. Two threads, one after the
+  // other, against steepest edge: a generic
   // four-contact MA-I surface (sigma 0.1) 28.9 against 38.5 s; a slice of grasp-4contacts (o1_z
   // in [-0.09, -0.07]), one thread, 25.6 and 27.0 s against 37.5 and 36.2 s; grasp-curve 43.5
   // against 46.1 s, and with the cosines' LPs left out (below) 27.4 and 26.5 against 34.2 and
-  // 35.2 s; grasp-points 5.7 against 5.7 s. (The Minibex benchmarks gain nothing:
-  // Dietmaier's platform 15.3-15.5 against 14.4-14.6 s, so the default stays.)
+  // 35.2 s; grasp-points 5.7 against 5.7 s.
   options.relaxation_dantzig_pricing = true;
   // Curves and surfaces: no LPs on a joint's cosine where its sine fixes the angle (or on the
   // sine where the cosine does); propagation bounds it from the other. Two threads, one after

@@ -37,8 +37,13 @@ struct SolverOptions {
   bool warm_start_relaxation = false;
   // LinearRelaxationContractor::Options::objective_bases.
   bool relaxation_objective_bases = true;
-  // LinearRelaxationContractor::Options::dantzig_pricing (grasps set it).
-  bool relaxation_dantzig_pricing = false;
+  // LinearRelaxationContractor::Options::dantzig_pricing. One thread, two runs each,
+  // alternating, against steepest edge (same boxes within 1%): Kin1.bch 0.158 and 0.185 s
+  // against 0.206 and 0.191 s; Bellido 0.44 and 0.58 against 0.54 and 0.54 s; Pramanik 4.2 and
+  // 5.7 against 5.1 and 6.7 s; Directkin 53.4 and 60.9 against 59.8 and 55.2 s;
+  // stewart-gough-dietmaier-40 11.3 and 15.2 against 14.8 and 18.9 s. (Before the LPs
+  // were left out box by box for angles, Dietmaier's platform measured 15.3 against 14.4 s.)
+  bool relaxation_dantzig_pricing = true;
   // LinearRelaxationContractor::Options::objectives: per original variable, whether the LPs
   // minimise and maximise it (empty: all; grasps leave out joint cosines or sines).
   std::vector<char> relaxation_objectives;

@@ -44,8 +44,9 @@ class LinearRelaxationContractor : public Contractor {
     // The dual simplex's choice of leaving row: Dantzig's rule (largest infeasibility) instead
     // of CLP's steepest edge. Each LP starts from a restored basis and takes a few dozen pivots,
     // so steepest edge's weights are seldom worth their upkeep; where the LPs are large and
-    // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see grasp_search_options).
-    bool dantzig_pricing = false;
+    // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see grasp_search_options),
+    // and on the Minibex benchmarks it is as fast or faster (SolverOptions).
+    bool dantzig_pricing = true;
     // Per original variable: are its minimum and maximum LPs solved? (Empty: all are.) A
     // variable that propagation bounds exactly from another one's bounds (a joint's cosine from
     // its sine over a range where the sine is monotone) can be left out; leaving LPs out only
