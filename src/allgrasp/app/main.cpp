@@ -310,7 +310,7 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--expand-powered-sums", expand_powered_sums, kExpandPoweredSumsHelp);
   solve_cmd->add_flag("--all-trigonometry-lps", setup.all_trigonometry_lps,
                       "also bound by LP an angle's cosine (sine) where its sine (cosine) is "
-                      "monotone over the domain");
+                      "monotone over the box's arc (angles, and pairs on a circle x^2 + y^2 = 1)");
 
   auto* normal_cmd =
       app.add_subcommand("normal-form", "print a Minibex system in the solver's normal form");
