@@ -6,6 +6,7 @@
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
 //                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
 //                 [--expand-powered-sums] [--all-trigonometry-lps] [--steepest-edge]
+//                 [--square-tangents K]
 //                 [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   bool objective_bases = true;
   bool graph_boxes = true;
   bool steepest_edge = false;
+  int square_tangents = allgrasp::SolverOptions{}.relaxation_square_tangents;
   MinibexOptions reading;
   bool all_trigonometry_lps = false;
   double sigma = allgrasp::SolverOptions{}.sigma;
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
       graph_boxes = false;
     } else if (a == "--steepest-edge") {
       steepest_edge = true;
+    } else if (a == "--square-tangents" && i + 1 < argc) {
+      square_tangents = std::stoi(argv[++i]);
     } else if (a == "--all-trigonometry-lps") {
       all_trigonometry_lps = true;
     } else if (a == "--expand-powered-sums") {
@@ -106,6 +110,7 @@ int main(int argc, char** argv) {
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
       options.relaxation_dantzig_pricing = !steepest_edge;
+      options.relaxation_square_tangents = square_tangents;
       // As `allgrasp solve` does.
       if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
       const SolveResult r = solve(lifted, options);

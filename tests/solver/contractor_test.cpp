@@ -186,10 +186,11 @@ TEST(Contractor, IntervalCoefficientsKeepEveryMember) {
   }
 }
 
-// Every row of the relaxation holds at every point of the lifted surface over the box.
+// Every row of the relaxation holds at every point of the lifted surface over the box, with
+// the default tangents under each square and with more.
 TEST(Contractor, RelaxationRowsHoldOnTheSurface) {
   Rng rng(505);
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < 300; ++k) {
     test::PlantedOptions o;
     o.variables = test::uniform_int(rng, 2, 4);
     o.degree = 3;
@@ -197,11 +198,21 @@ TEST(Contractor, RelaxationRowsHoldOnTheSurface) {
     o.dyadic = true;
     const test::Planted planted = test::planted_system(rng, o);
     const LiftedSystem lifted = lift(to_normal_form(planted.system));
-    LinearRelaxationContractor relaxation(lifted);
+    LinearRelaxationContractor::Options options;
+    options.square_tangents = 3 + k % 3 * 2;  // 3, 5, 7
+    LinearRelaxationContractor relaxation(lifted, options);
     const Box original = test::random_box_around(rng, planted.point, planted.system.domain());
     const Box box = test::lifted_box(lifted, original);
     const std::vector<LinearRow> rows = relaxation.relaxation(box);
     EXPECT_GE(rows.size(), lifted.rows.size());
+    if (k % 3 != 0) {  // (square_tangents - 3) more rows per square of positive width
+      LinearRelaxationContractor three(lifted);
+      std::size_t wide = 0;
+      for (const auto& s : lifted.squares)
+        wide += box[s.base].is_bounded() && box[s.base].width() > 0;
+      EXPECT_EQ(rows.size(), three.relaxation(box).size() +
+                                 wide * static_cast<std::size_t>(options.square_tangents - 3));
+    }
     for (int t = 0; t < 20; ++t) {
       // A dyadic point of the original box (its lift is exact) ...
       std::vector<double> x;

@@ -169,5 +169,31 @@ TEST(RelaxationAngles, SameCertifiedSolutionsWithFewerLps) {
   EXPECT_LT(b.statistics.lp_solved, a.statistics.lp_solved);
 }
 
+TEST(SquareTangents, SameCertifiedSolutionsWithThreeOrSeven) {
+  for (const char* name :
+       {"/bench/systems/cyclohexane.mbx", "/bench/systems/arm-3r-offset-position-ik.mbx"}) {
+    const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
+    const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
+    SolverOptions three, seven;
+    three.relaxation_square_tangents = 3;
+    seven.relaxation_square_tangents = 7;
+    const SolveResult a = solve(lifted, three), b = solve(lifted, seven);
+    ASSERT_EQ(a.status, SolveStatus::kComplete) << file;
+    ASSERT_EQ(b.status, SolveStatus::kComplete) << file;
+    ASSERT_EQ(a.solutions.size(), b.solutions.size()) << file;
+    for (const auto& s : b.solutions) {
+      EXPECT_TRUE(s.certified) << file;
+      EXPECT_TRUE(std::any_of(a.solutions.begin(), a.solutions.end(),
+                              [&](const auto& t) { return t.box.intersects(s.box); }))
+          << file << ": " << s.box;
+    }
+  }
+  LinearRelaxationContractor::Options options;
+  options.square_tangents = 1;
+  const LiftedSystem lifted =
+      lift(to_normal_form(read_minibex("Variables x in [0, 1];\nConstraints x^2 = 0.5; end")));
+  EXPECT_THROW(LinearRelaxationContractor(lifted, options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace allgrasp

@@ -299,6 +299,12 @@ int main(int argc, char** argv) {
       ->add_option("--lp-productive", options.relaxation_productive_fraction, kLpProductiveHelp)
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  solve_cmd
+      ->add_option("--square-tangents", options.relaxation_square_tangents,
+                   "tangent cuts under each square in the LPs: at the bounds and evenly between "
+                   "(more tighten wide squares, at the price of larger LPs)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
   solve_cmd->add_flag("--split-by-smear", options.split_by_smear,
                       "split the variable with the largest relative smear, not the widest");
   solve_cmd->add_flag("--table", table,

@@ -356,6 +356,7 @@ LinearRelaxationContractor::Options relaxation_options(const SolverOptions& opti
   o.dantzig_pricing = options.relaxation_dantzig_pricing;
   o.objectives = options.relaxation_objectives;
   o.angles = options.relaxation_angles;
+  o.square_tangents = options.relaxation_square_tangents;
   return o;
 }
 

@@ -51,6 +51,13 @@ struct SolverOptions {
   // may leave out (solve passes the system's angles; grasps with curves or surfaces their
   // joints).
   std::vector<AngleVariable> relaxation_angles;
+  // LinearRelaxationContractor::Options::square_tangents. One thread, two runs each way
+  // alternating, 5 against 3 (bench_systems): Directkin.bch 43.5 and 41.3 s against 58.4 and
+  // 59.8 s (685 boxes, 21 249 LPs against 1 057, 30 306); Dietmaier's 40-posture platform 11.8
+  // and 12.3 against 14.1 and 16.0 s (1 361 boxes against 1 463); fewer boxes on Bellido (79
+  // against 95), Fourbar (4 765 against 5 359), cyclohexan3D (47 against 55), Kin1 the same 31.
+  // 7 gains no more (Directkin 41.0 s, 615 boxes). Grasps keep 3 (grasp_search_options).
+  int relaxation_square_tangents = 5;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

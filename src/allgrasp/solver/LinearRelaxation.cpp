@@ -28,7 +28,8 @@ const Interval kAtLeastZero(0.0, std::numeric_limits<double>::infinity());
 
 // Cuts are written exactly in interval arithmetic: coefficients that are not doubles (l + u,
 // l u) become intervals, so every cut holds for every point of the surface over the box.
-void add_square_cuts(const SquareDefinition& s, const Box& box, std::vector<LinearRow>& rows) {
+void add_square_cuts(const SquareDefinition& s, const Box& box, int tangents,
+                     std::vector<LinearRow>& rows) {
   const Interval x = box[s.base];
   if (!x.is_bounded() || x.width() == 0) return;
   const double l = x.lo(), u = x.hi();
@@ -37,12 +38,21 @@ void add_square_cuts(const SquareDefinition& s, const Box& box, std::vector<Line
                   Interval(l) * Interval(u),
                   kAtMostZero,
                   -1});
-  // Tangents: q - 2 t x + t^2 >= 0 everywhere.
-  for (double t : {l, u, x.mid()})
+  // Tangents: q - 2 t x + t^2 = (x - t)^2 >= 0 everywhere, for any double t: at l and u, then
+  // the midpoint, then points spaced evenly between them (Options::square_tangents).
+  auto tangent = [&](double t) {
     rows.push_back({{{s.square, Interval(1.0)}, {s.base, Interval(-2.0 * t)}},
                     sqr(Interval(t)),
                     kAtLeastZero,
                     -1});
+  };
+  tangent(l);
+  tangent(u);
+  if (tangents == 3) {
+    tangent(x.mid());
+  } else {
+    for (int i = 1; i + 1 < tangents; ++i) tangent(l + (u - l) * i / (tangents - 1));
+  }
 }
 
 void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<LinearRow>& rows) {
@@ -82,6 +92,9 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
         a.sine >= static_cast<int>(system.original_count))
       throw std::invalid_argument(
           "LinearRelaxationContractor: an angle's cosine and sine must be original variables");
+  if (options_.square_tangents < 2)
+    throw std::invalid_argument(
+        "LinearRelaxationContractor: square_tangents must be 2 or more (the bounds' tangents)");
   if (options_.dantzig_pricing) {
     ClpDualRowDantzig dantzig;  // CLP keeps a copy
     lp_->setDualRowPivotAlgorithm(dantzig);
@@ -92,7 +105,7 @@ LinearRelaxationContractor::~LinearRelaxationContractor() = default;
 
 std::vector<LinearRow> LinearRelaxationContractor::relaxation(const Box& box) const {
   std::vector<LinearRow> rows = system_.rows;
-  for (const auto& s : system_.squares) add_square_cuts(s, box, rows);
+  for (const auto& s : system_.squares) add_square_cuts(s, box, options_.square_tangents, rows);
   for (const auto& p : system_.products) add_product_cuts(p, box, rows);
   return rows;
 }

@@ -58,6 +58,10 @@ class LinearRelaxationContractor : public Contractor {
     // unless `objectives` leaves out one of the two already. Box by box rather than once over
     // the range: a full turn [0, 2 pi] allows neither at the start, but each of its quarters one.
     std::vector<AngleVariable> angles;
+    // Tangent lines cut under each q = x^2: at x's bounds and, beyond two, at points spaced
+    // evenly between them (3: the midpoint). More tangents tighten the relaxation where the
+    // squares are wide, at the price of larger LPs (SolverOptions::relaxation_square_tangents).
+    int square_tangents = 3;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
