@@ -16,6 +16,19 @@
 namespace allgrasp {
 namespace {
 
+// Both searches complete with as many solutions, each of b's certified and meeting one of a's.
+void expect_same_solutions(const SolveResult& a, const SolveResult& b, const std::string& what) {
+  ASSERT_EQ(a.status, SolveStatus::kComplete) << what;
+  ASSERT_EQ(b.status, SolveStatus::kComplete) << what;
+  ASSERT_EQ(a.solutions.size(), b.solutions.size()) << what;
+  for (const auto& s : b.solutions) {
+    EXPECT_TRUE(s.certified) << what << ": " << s.box;
+    EXPECT_TRUE(std::any_of(a.solutions.begin(), a.solutions.end(),
+                            [&](const auto& t) { return t.box.intersects(s.box); }))
+        << what << ": a solution the other search does not find, " << s.box;
+  }
+}
+
 TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
   // Only the LPs that narrowed their bound last time run again on a box: fewer LPs on these
   // (a 3R arm, a planar 2R arm: same boxes), the same solutions, each one in one certified box.
@@ -28,15 +41,7 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
     all.relaxation_productive_fraction = 0;
     productive.relaxation_productive_fraction = 0.01;
     const SolveResult a = solve(lifted, all), b = solve(lifted, productive);
-    ASSERT_EQ(a.status, SolveStatus::kComplete) << file;
-    ASSERT_EQ(b.status, SolveStatus::kComplete) << file;
-    ASSERT_EQ(a.solutions.size(), b.solutions.size()) << file;
-    for (const auto& s : b.solutions) {
-      EXPECT_TRUE(s.certified) << file;
-      const bool matched = std::any_of(a.solutions.begin(), a.solutions.end(),
-                                       [&](const auto& t) { return t.box.intersects(s.box); });
-      EXPECT_TRUE(matched) << file << ": a solution the full LP passes do not find";
-    }
+    expect_same_solutions(a, b, file);
     if (a.statistics.boxes_processed == b.statistics.boxes_processed) {
       EXPECT_LT(b.statistics.lp_solved, a.statistics.lp_solved) << file;
       ++compared;
@@ -156,16 +161,8 @@ TEST(RelaxationAngles, SameCertifiedSolutionsWithFewerLps) {
   SolverOptions all, per_box;
   per_box.relaxation_angles = system.angles();
   const SolveResult a = solve(lifted, all), b = solve(lifted, per_box);
-  ASSERT_EQ(a.status, SolveStatus::kComplete);
-  ASSERT_EQ(b.status, SolveStatus::kComplete);
-  ASSERT_EQ(a.solutions.size(), 2u);
-  ASSERT_EQ(b.solutions.size(), 2u);
-  for (const auto& s : b.solutions) {
-    EXPECT_TRUE(s.certified) << s.box;
-    EXPECT_TRUE(std::any_of(a.solutions.begin(), a.solutions.end(), [&](const auto& t) {
-      return t.box.intersects(s.box);
-    })) << s.box;
-  }
+  EXPECT_EQ(a.solutions.size(), 2u);
+  expect_same_solutions(a, b, "two-link arm");
   EXPECT_LT(b.statistics.lp_solved, a.statistics.lp_solved);
 }
 
@@ -177,16 +174,7 @@ TEST(SquareTangents, SameCertifiedSolutionsWithThreeOrSeven) {
     SolverOptions three, seven;
     three.relaxation_square_tangents = 3;
     seven.relaxation_square_tangents = 7;
-    const SolveResult a = solve(lifted, three), b = solve(lifted, seven);
-    ASSERT_EQ(a.status, SolveStatus::kComplete) << file;
-    ASSERT_EQ(b.status, SolveStatus::kComplete) << file;
-    ASSERT_EQ(a.solutions.size(), b.solutions.size()) << file;
-    for (const auto& s : b.solutions) {
-      EXPECT_TRUE(s.certified) << file;
-      EXPECT_TRUE(std::any_of(a.solutions.begin(), a.solutions.end(),
-                              [&](const auto& t) { return t.box.intersects(s.box); }))
-          << file << ": " << s.box;
-    }
+    expect_same_solutions(solve(lifted, three), solve(lifted, seven), file);
   }
   LinearRelaxationContractor::Options options;
   options.square_tangents = 1;
