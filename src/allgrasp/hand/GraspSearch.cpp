@@ -70,6 +70,11 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // boxes, 7 864 LPs, 12.4 s against 27 boxes, 7 732 LPs, 14.7 s with five (the grasp's squares
   // are of cosines, sines and unit-vector components, narrow next to the Minibex benchmarks').
   options.relaxation_square_tangents = 3;
+  // Shrink again while a pass narrows a variable by a tenth, not solve's 0.03: MA-I
+  // grasp-points, two threads, two runs each, alternating: 6.6 and 6.7 s (23 boxes, 7 864 LPs)
+  // against 8.7 and 7.8 s (27 boxes, 8 475 LPs); grasp-curve 29.0 and 29.7 s (199 boxes)
+  // against 30.3 and 26.8 s (187 boxes), the same within the noise.
+  options.min_reduction = kGraspMinReduction;
   // Curves and surfaces: no LPs on a joint's cosine where its sine fixes the angle (or on the
   // sine where the cosine does); propagation bounds it from the other. Two threads, one after
   // the other, against every LP: MA-I grasp-curve 22.9 against 36.2 s (205 boxes both, 32 681

@@ -9,6 +9,8 @@ namespace allgrasp {
 
 // SolverOptions::relaxation_productive_fraction for grasps (measured in GraspSearch.cpp).
 inline constexpr double kGraspProductiveFraction = 0.01;
+// SolverOptions::min_reduction for grasps (measured in GraspSearch.cpp).
+inline constexpr double kGraspMinReduction = 0.1;
 
 // `options` with the grasp's search strategy: each finger's inverse kinematics as a contractor
 // (FingerInverseKinematics), splits on the object pose first (the joints follow from it),

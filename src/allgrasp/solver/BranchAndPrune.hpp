@@ -17,11 +17,19 @@
 namespace allgrasp {
 
 struct SolverOptions {
-  double sigma = 1e-6;         // solution boxes: original variables narrower than this
-  double min_reduction = 0.1;  // another shrink pass while a pass narrows a variable this much
-  long max_boxes = 0;          // stop after this many boxes (0: no limit)
-  int threads = 1;             // workers over one shared box queue, each with its own LP
-  double time_limit = 0;       // seconds (0: no limit)
+  double sigma = 1e-6;  // solution boxes: original variables narrower than this
+  // Another shrink pass while a pass narrows a variable by this fraction. One thread, 0.03
+  // against 0.1 (bench_systems, the same certified roots): Directkin.bch 25.5 and 25.8 s
+  // against 35.7 s (415 boxes, 17 673 LPs against 685, 21 249); Pramanik 4.9 against 6.5 s;
+  // Fourbarbis-1 1.0 against 1.5 s; Dietmaier's 40-posture platform 10.4 against 11.8 s (931
+  // boxes against 1 361); Fourbar 16.3 against 17.1 s; Kin1, Bellido, Dietmaier.bch the same
+  // within the noise. 0.01 and 0.02: Directkin 27.7 and 25.8 s; 0.05: 28.8 s. (Before five
+  // tangents under each square, 0.1 was as good: each pass's cuts are now tighter, so passes pay
+  // longer.) Grasps keep 0.1 (grasp_search_options).
+  double min_reduction = 0.03;
+  long max_boxes = 0;     // stop after this many boxes (0: no limit)
+  int threads = 1;        // workers over one shared box queue, each with its own LP
+  double time_limit = 0;  // seconds (0: no limit)
   // Below this many open boxes workers take the oldest (widest) box, which spreads independent
   // subtrees over workers and ranks; above it the newest (depth-first), so the queue stops
   // growing.
