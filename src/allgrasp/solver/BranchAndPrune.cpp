@@ -414,10 +414,11 @@ class SearchWorker {
         system_.complete(box);
         if (box.is_empty()) return true;
       }
-      if (options_.use_linear_relaxation) {
-        relaxation_.contract(box);
-        if (box.is_empty()) return true;
-      }
+      // Krawczyk before the LPs: a box that propagation has narrowed around one solution is
+      // often contracted and certified here, which spares the pass's LPs. One thread, against
+      // after them (the same boxes): Kin1.bch 763 LPs against 874, kin1-6r 712 against 820,
+      // the other benchmarks within 1%; MA-I grasp-points, two threads, 5.1 and 5.1 s against
+      // 5.7 and 5.7 s (7 803 LPs against 7 866).
       if (krawczyk_small_enough(box)) {
         narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
         if (box.is_empty()) return true;
@@ -425,6 +426,10 @@ class SearchWorker {
       if (certifiable(box)) {
         try_certify(box);
         if (inside_certified(box)) return true;
+      }
+      if (options_.use_linear_relaxation) {
+        relaxation_.contract(box);
+        if (box.is_empty()) return true;
       }
       if (narrow_as_graph(box)) return true;
       if (solution_box_already(box)) return true;
