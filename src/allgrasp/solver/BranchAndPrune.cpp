@@ -420,7 +420,7 @@ class SearchWorker {
       // the other benchmarks within 1%; MA-I grasp-points, two threads, 5.1 and 5.1 s against
       // 5.7 and 5.7 s (7 803 LPs against 7 866).
       if (krawczyk_small_enough(box)) {
-        narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
+        iterate_krawczyk(box);
         if (box.is_empty()) return true;
       }
       if (certifiable(box)) {
@@ -458,6 +458,18 @@ class SearchWorker {
     return true;
   }
 
+  // K applied while it narrows a variable by a tenth, at most 9 times: once K contracts a box
+  // it contracts quadratically. One thread, against K once a pass: Kin1.bch 675 LPs, 0.124 s
+  // against 763, 0.150 s; kin1-6r 632 against 712 LPs; the other benchmarks and MA-I grasps
+  // within 1% of the LPs.
+  void iterate_krawczyk(Box& box) const {
+    for (int k = 0; k < 9 && !box.is_empty(); ++k) {
+      const Box before = box;
+      narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
+      if (relative_reduction(before, box, system_.original_count) < 0.1) return;
+    }
+  }
+
   // The box's system variables replaced by K's image of them (empty: no solution), the
   // auxiliaries recomputed from them.
   void narrow_to(Box& box, const Box& image) const {
@@ -487,12 +499,7 @@ class SearchWorker {
     for (int j : graph->parameters)
       if (static_cast<std::size_t>(j) >= system_.original_count) return false;
     narrow_to(box, graph->image);
-    // K contracts quadratically around a graph: iterate while it pays.
-    for (int k = 0; k < 8 && !box.is_empty(); ++k) {
-      const double before = box.max_width(system_.original_count);
-      narrow_to(box, krawczyk_.apply(head(box, system_.form_count)).image);
-      if (box.is_empty() || !(box.max_width(system_.original_count) < 0.9 * before)) break;
-    }
+    iterate_krawczyk(box);
     if (!box.is_empty()) propagation_.contract(box);  // the inequalities
     graph_parameters_ = graph->parameters;
     return true;
