@@ -5,8 +5,8 @@
 //
 //   bench_systems [--time-limit T] [--threads N] [--split-by-smear] [--lp-productive F]
 //                 [--no-objective-bases] [--min-reduction R] [--sigma S] [--no-graph-boxes]
-//                 [--expand-powered-sums] [--all-trigonometry-lps] [--steepest-edge]
-//                 [--square-tangents K]
+//                 [--expand-powered-sums] [--keep-defined-variables] [--all-trigonometry-lps]
+//                 [--steepest-edge] [--square-tangents K]
 //                 [--expect Kin1.bch=16 ...]
 //   FILE_OR_FOLDER...
 #include <algorithm>
@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
       square_tangents = std::stoi(argv[++i]);
     } else if (a == "--all-trigonometry-lps") {
       all_trigonometry_lps = true;
+    } else if (a == "--keep-defined-variables") {
+      reading.defined_variables = false;
     } else if (a == "--expand-powered-sums") {
       reading.name_powered_sums = false;
     } else if (a == "--sigma" && i + 1 < argc) {

@@ -50,6 +50,37 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
   EXPECT_GE(compared, 2) << "the arms' searches no longer split the same boxes both ways";
 }
 
+TEST(DefinedVariables, SameCertifiedSolutionsWithFewerLps) {
+  // s and t defined from x and y (named monomials, as in IBEX's Fourbar-icse.bch): judged,
+  // split and bounded by LP only on x and y, the search finds the same certified solutions of
+  // x^2 + y^2 = 1, x y + x = 0.9 with fewer LPs.
+  const std::string text = R"(Variables x in [-2, 2]; y in [-2, 2]; s in [-10, 10]; t in [-10, 10];
+Constraints
+  s = x*y;
+  t = x^2;
+  t + y^2 = 1;
+  s + x = 0.9;
+end)";
+  MinibexOptions keep;
+  keep.defined_variables = false;
+  const LiftedSystem all = lift(to_normal_form(read_minibex(text, "test.mbx", keep)));
+  const LiftedSystem defined = lift(to_normal_form(read_minibex(text, "test.mbx")));
+  ASSERT_EQ(all.original_count, 4u);
+  ASSERT_EQ(defined.original_count, 2u);
+  const SolveResult a = solve(all), b = solve(defined);
+  ASSERT_GE(b.solutions.size(), 2u);
+  expect_same_solutions(a, b, "defined variables");
+  EXPECT_LT(b.statistics.lp_solved, a.statistics.lp_solved);
+  // s and t are narrow in each solution box all the same (propagation through their
+  // definitions), and hold x y and x^2.
+  for (const auto& sol : b.solutions) {
+    EXPECT_TRUE(sol.box[2].intersects(sol.box[0] * sol.box[1])) << sol.box;
+    EXPECT_TRUE(sol.box[3].intersects(sqr(sol.box[0]))) << sol.box;
+    EXPECT_LT(sol.box[2].width(), 1e-6) << sol.box;
+    EXPECT_LT(sol.box[3].width(), 1e-6) << sol.box;
+  }
+}
+
 TEST(ObjectiveBases, LaterPassesPivotLessForTheSameBounds) {
   // A second LP pass on a box, each LP started from its own objective's last basis, must pivot
   // less than one started from the previous objective's optimum, and end at the same bounds.

@@ -51,6 +51,9 @@ TEST(AngleObjectives, AtMostOneOfAPairIsLeftOut) {
 }
 
 TEST(AngleObjectives, UnitCirclesCountAsAngles) {
+  // u as declared: the last equation would define it from the others (with_defined_variables).
+  MinibexOptions as_declared;
+  as_declared.defined_variables = false;
   const PolynomialSystem s = read_minibex(R"(Variables
   c in [-1, 1]; s in [-1, 1]; u in [-2, 2]; v in [-2, 2]; w in [-2, 2]; t in [0, 1];
   p in [-1, 1]; q in [-1, 1];
@@ -61,7 +64,8 @@ Constraints
   u^2 + w^2 = 1;       // a circle, but u is taken by none yet: counts
   c^2 + w^2 = 1;       // c and w are taken
   c*s + u + w*cos(t) = 0.5;
-end)");
+end)",
+                                          "test.mbx", as_declared);
   const std::vector<AngleVariable> pairs = trigonometric_pairs(s);
   ASSERT_EQ(pairs.size(), 4u);
   EXPECT_EQ(pairs[0].name, "t");  // the system's own angle first

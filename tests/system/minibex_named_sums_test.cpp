@@ -13,6 +13,7 @@ namespace {
 PolynomialSystem read(const std::string& constraints, bool named = true) {
   MinibexOptions options;
   options.name_powered_sums = named;
+  options.defined_variables = false;  // the constraints' own variables stay as declared
   return read_minibex("Variables x in [-1, 2]; y in [0, 3]; z in [-1, 1]; w;\nConstraints\n" +
                           constraints + "\nend",
                       "test.mbx", options);

@@ -28,8 +28,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 ::testing::AssertionResult round_trips(const PolynomialSystem& s) {
   const std::string text = to_minibex(s, "round trip");
   PolynomialSystem back;
+  // The written order as it is: no variable moved after the others for being defined.
+  MinibexOptions as_written;
+  as_written.defined_variables = false;
   try {
-    back = read_minibex(text, "written.mbx");
+    back = read_minibex(text, "written.mbx", as_written);
   } catch (const InputError& e) {
     return ::testing::AssertionFailure() << "the written text does not read: " << e.what() << "\n"
                                          << text;

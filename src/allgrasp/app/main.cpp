@@ -61,7 +61,7 @@ void write_output(const std::string& path, const std::string& text) {
 std::string solution_table(const PolynomialSystem& system, const SolveResult& result) {
   std::string out;
   char cell[96];
-  const std::size_t count = system.original_count();
+  const std::size_t count = system.reported_count();
   out += "  #  certified";
   for (const auto& a : system.angles()) {
     std::snprintf(cell, sizeof cell, "  %22s", a.name.c_str());
@@ -314,6 +314,10 @@ int main(int argc, char** argv) {
   SolveSetup setup;
   bool expand_powered_sums = false;
   solve_cmd->add_flag("--expand-powered-sums", expand_powered_sums, kExpandPoweredSumsHelp);
+  bool keep_defined_variables = false;
+  solve_cmd->add_flag("--keep-defined-variables", keep_defined_variables,
+                      "judge, split and bound by LP also the variables that an equation defines "
+                      "from the others (v = p(w)), as any other");
   solve_cmd->add_flag("--all-trigonometry-lps", setup.all_trigonometry_lps,
                       "also bound by LP an angle's cosine (sine) where its sine (cosine) is "
                       "monotone over the box's arc (angles, and pairs on a circle x^2 + y^2 = 1)");
@@ -400,6 +404,7 @@ int main(int argc, char** argv) {
   try {
     if (*solve_cmd) {
       setup.reading.name_powered_sums = !expand_powered_sums;
+      setup.reading.defined_variables = !keep_defined_variables;
       return run_solve(file, options, setup, json_path, table, persistence);
     }
     if (*export_cmd) {

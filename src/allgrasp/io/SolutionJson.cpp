@@ -27,7 +27,7 @@ nlohmann::json box_json(const PolynomialSystem& system, const Box& box, std::siz
 }  // namespace
 
 nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& result) {
-  const std::size_t count = system.original_count();
+  const std::size_t count = system.reported_count();
   nlohmann::json out;
   out["status"] = result.status == SolveStatus::kComplete ? "complete" : "stopped";
   nlohmann::json names = nlohmann::json::array();

@@ -1,5 +1,7 @@
 #include "allgrasp/system/MinibexReader.hpp"
 
+#include "allgrasp/system/DefinedVariables.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "allgrasp/interval/DecimalConversion.hpp"
 #include "allgrasp/system/AngleArc.hpp"
+#include "allgrasp/system/DefinedVariables.hpp"
 #include "allgrasp/system/InputError.hpp"
 #include "allgrasp/system/MinibexLexer.hpp"
 
@@ -670,15 +673,7 @@ class Parser {
       }
       new_index[i] = system.add_variable(variables_[i]);
     }
-    auto remap = [&](const Polynomial& p) {
-      Polynomial q;
-      for (const auto& [m, c] : p.terms()) {
-        std::vector<Monomial::Factor> f;
-        for (const auto& [v, e] : m.factors()) f.emplace_back(new_index[v], e);
-        q.add_term(c, Monomial(std::move(f)));
-      }
-      return q;
-    };
+    auto remap = [&](const Polynomial& p) { return renumbered(p, new_index); };
     // The named sums after every original variable. One that every constraint using it
     // expanded again is left out, with its definition; one that a kept sum is defined from
     // stays (latest first: a definition only refers to earlier sums).
@@ -741,7 +736,8 @@ class Parser {
 
 PolynomialSystem read_minibex(std::string_view text, const std::string& file,
                               const MinibexOptions& options) {
-  return Parser(minibex::tokenize(text, file), file, options).parse();
+  PolynomialSystem system = Parser(minibex::tokenize(text, file), file, options).parse();
+  return options.defined_variables ? with_defined_variables(system) : system;
 }
 
 PolynomialSystem read_minibex_file(const std::string& path, const MinibexOptions& options) {

@@ -30,6 +30,10 @@ struct MinibexOptions {
   // expanding it, where the constraint is a sum of such even powers with coefficients of one
   // sign (elsewhere, and for linear or one-variable sums, it is expanded).
   bool name_powered_sums = true;
+  // Mark the variables that an equation defines from the others (v = p(w), p of degree 2 or
+  // more) as kDefined, after the original ones (with_defined_variables): the search then judges,
+  // splits and bounds by LP only the others.
+  bool defined_variables = true;
 };
 
 PolynomialSystem read_minibex(std::string_view text, const std::string& file = "<input>",

@@ -205,4 +205,15 @@ Polynomial derivative(const Polynomial& p, int variable) {
   return d;
 }
 
+Polynomial renumbered(const Polynomial& p, const std::vector<int>& new_index) {
+  Polynomial q;
+  for (const auto& [m, c] : p.terms()) {
+    std::vector<Monomial::Factor> factors;
+    for (const auto& [v, e] : m.factors())
+      factors.emplace_back(new_index[static_cast<std::size_t>(v)], e);
+    q.add_term(c, Monomial(std::move(factors)));
+  }
+  return q;
+}
+
 }  // namespace allgrasp

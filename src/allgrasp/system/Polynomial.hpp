@@ -84,4 +84,7 @@ class Polynomial {
 // the integer exponents in interval arithmetic).
 Polynomial derivative(const Polynomial& p, int variable);
 
+// p with each variable v renamed new_index[v] (a system's variables reordered).
+Polynomial renumbered(const Polynomial& p, const std::vector<int>& new_index);
+
 }  // namespace allgrasp

@@ -49,6 +49,13 @@ std::size_t PolynomialSystem::original_count() const {
                     [](const Variable& v) { return v.role == VariableRole::kOriginal; }));
 }
 
+std::size_t PolynomialSystem::reported_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(variables_.begin(), variables_.end(), [](const Variable& v) {
+        return v.role == VariableRole::kOriginal || v.role == VariableRole::kDefined;
+      }));
+}
+
 Box PolynomialSystem::domain() const {
   std::vector<Interval> d;
   d.reserve(variables_.size());

@@ -13,6 +13,10 @@ namespace allgrasp {
 enum class VariableRole {
   kOriginal,   // a variable of the problem: solution boxes are judged on these
   kAuxiliary,  // introduced by a transformation and defined by an equation
+  // A variable of the problem that one of its equations defines from the others
+  // (with_defined_variables): reported with the solutions, but solution boxes are judged,
+  // split and bounded by LP on the original variables only.
+  kDefined,
 };
 
 struct Variable {
@@ -61,6 +65,9 @@ class PolynomialSystem {
   std::optional<int> find(const std::string& name) const;
   // Number of variables with role kOriginal; they come first.
   std::size_t original_count() const;
+  // Number of variables reported with a solution: the original ones, then those with role
+  // kDefined, which follow them.
+  std::size_t reported_count() const;
   // The domains as a box.
   Box domain() const;
   // Enclosure of each constraint's polynomial over the box.
