@@ -40,6 +40,8 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
     SolverOptions all, productive;
     all.relaxation_productive_fraction = 0;
     productive.relaxation_productive_fraction = 0.01;
+    // Five tangents: with seven only the 3R arm's two searches split the same boxes.
+    all.relaxation_square_tangents = productive.relaxation_square_tangents = 5;
     const SolveResult a = solve(lifted, all), b = solve(lifted, productive);
     expect_same_solutions(a, b, file);
     if (a.statistics.boxes_processed == b.statistics.boxes_processed) {

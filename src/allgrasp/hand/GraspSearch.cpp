@@ -66,7 +66,7 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // against 46.1 s, and with the cosines' LPs left out (below) 27.4 and 26.5 against 34.2 and
   // 35.2 s; grasp-points 5.7 against 5.7 s.
   options.relaxation_dantzig_pricing = true;
-  // Three tangents under each square, not solve's five: MA-I grasp-points, one thread, 23
+  // Three tangents under each square, not solve's seven: MA-I grasp-points, one thread, 23
   // boxes, 7 864 LPs, 12.4 s against 27 boxes, 7 732 LPs, 14.7 s with five (the grasp's squares
   // are of cosines, sines and unit-vector components, narrow next to the Minibex benchmarks').
   options.relaxation_square_tangents = 3;

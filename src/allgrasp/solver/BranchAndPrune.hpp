@@ -64,8 +64,13 @@ struct SolverOptions {
   // 59.8 s (685 boxes, 21 249 LPs against 1 057, 30 306); Dietmaier's 40-posture platform 11.8
   // and 12.3 against 14.1 and 16.0 s (1 361 boxes against 1 463); fewer boxes on Bellido (79
   // against 95), Fourbar (4 765 against 5 359), cyclohexan3D (47 against 55), Kin1 the same 31.
-  // 7 gains no more (Directkin 41.0 s, 615 boxes). Grasps keep 3 (grasp_search_options).
-  int relaxation_square_tangents = 5;
+  // 7 then gained no more (Directkin 41.0 s, 615 boxes), but does since more passes run on each
+  // box (min_reduction 0.03), against 5, one thread, alternating: Directkin 24.8 and 24.4 s
+  // against 26.5 and 29.8 s (359 boxes, 15 274 LPs against 415, 17 591); fewer boxes on
+  // Dietmaier.bch (2 165 against 2 217), Fourbar (3 373 against 3 475) and Bellido (61 against
+  // 65), the same time within the noise; Dietmaier's platform 7.7 against 7.1 s, kin1-6r 0.122
+  // against 0.112 s (the same boxes, larger LPs). Grasps keep 3 (grasp_search_options).
+  int relaxation_square_tangents = 7;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx
