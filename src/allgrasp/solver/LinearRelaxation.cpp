@@ -132,18 +132,25 @@ void LinearRelaxationContractor::contract(Box& box) {
   const int n = static_cast<int>(box.size());
   const int m = static_cast<int>(rows.size());
 
-  CoinPackedMatrix matrix(false, 0, 0);
-  matrix.setDimensions(0, n);
+  // The rows as one row-ordered array (one allocation, not one per row: on Kin1.bch appending
+  // row by row spent some 8% of the time in CoinPackedMatrix's resizing and malloc).
+  std::vector<CoinBigIndex> start(static_cast<std::size_t>(m) + 1, 0);
+  std::vector<int> length(static_cast<std::size_t>(m)), indices;
+  std::vector<double> values;
+  for (int i = 0; i < m; ++i)
+    start[i + 1] = start[i] + static_cast<CoinBigIndex>(rows[i].terms.size());
+  indices.reserve(static_cast<std::size_t>(start[m]));
+  values.reserve(static_cast<std::size_t>(start[m]));
   std::vector<double> row_lo(m), row_hi(m);
   for (int i = 0; i < m; ++i) {
     const LinearRow& row = rows[i];
-    std::vector<int> index;
-    std::vector<double> value;
+    length[i] = static_cast<int>(row.terms.size());
     for (const auto& [j, a] : row.terms) {
-      index.push_back(j);
-      value.push_back(a.mid());
+      indices.push_back(j);
+      values.push_back(a.mid());
     }
-    matrix.appendRow(static_cast<int>(index.size()), index.data(), value.data());
+    const int* index = indices.data() + start[i];
+    const double* value = values.data() + start[i];
     const Interval activity = row.allowed - row.constant;
     row_lo[i] = lp_bound(activity.lo());
     row_hi[i] = lp_bound(activity.hi());
@@ -158,7 +165,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     // infeasibility come from `rows` (SafeBound), where a multiplier on a missing side is
     // dropped.
     double lo = 0, hi = 0, scale = 0;
-    for (std::size_t t = 0; t < index.size(); ++t) {
+    for (int t = 0; t < length[i]; ++t) {
       const double a = value[t], l = box[index[t]].lo(), h = box[index[t]].hi();
       lo += std::min(a * l, a * h);
       hi += std::max(a * l, a * h);
@@ -179,6 +186,8 @@ void LinearRelaxationContractor::contract(Box& box) {
     col_lo[j] = lp_bound(box[j].lo());
     col_hi[j] = lp_bound(box[j].hi());
   }
+  const CoinPackedMatrix matrix(false, n, m, start[m], values.data(), indices.data(), start.data(),
+                                length.data());
   lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(),
                    row_hi.data());
   // An LP from a warm basis takes some 80 pivots here (MA-I grasp: 629 rows, 231 columns), but
