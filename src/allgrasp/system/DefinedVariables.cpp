@@ -1,6 +1,6 @@
 #include "allgrasp/system/DefinedVariables.hpp"
 
-#include <functional>
+#include <vector>
 
 namespace allgrasp {
 
@@ -28,20 +28,26 @@ PolynomialSystem with_defined_variables(const PolynomialSystem& system) {
   // definition[v]: the equation that defines v (-1: none).
   std::vector<int> definition(static_cast<std::size_t>(n), -1);
   const auto& constraints = system.constraints();
-  // Would defining v by constraint k make v depend on itself?
+  // Would defining v by constraint k make v depend on itself? A depth-first walk through the
+  // definitions, with an explicit stack (definition chains can be long) and one visit mark
+  // per variable, stamped per query rather than cleared.
+  std::vector<int> visited(static_cast<std::size_t>(n), -1), stack;
+  int query = 0;
   auto depends_on = [&](int k, int v) {
-    std::vector<char> seen(static_cast<std::size_t>(n), 0);
-    std::function<bool(int)> reaches = [&](int w) {
-      if (w == v) return true;
-      if (seen[w]) return false;
-      seen[w] = 1;
-      if (definition[w] < 0) return false;
-      for (int u : constraints[definition[w]].polynomial.variables())
-        if (u != w && reaches(u)) return true;
-      return false;
-    };
+    ++query;
+    stack.clear();
     for (int u : constraints[k].polynomial.variables())
-      if (u != v && reaches(u)) return true;
+      if (u != v) stack.push_back(u);
+    while (!stack.empty()) {
+      const int w = stack.back();
+      stack.pop_back();
+      if (w == v) return true;
+      if (visited[w] == query) continue;
+      visited[w] = query;
+      if (definition[w] < 0) continue;
+      for (int u : constraints[definition[w]].polynomial.variables())
+        if (u != w) stack.push_back(u);
+    }
     return false;
   };
   bool any = false;

@@ -1,7 +1,5 @@
 #include "allgrasp/system/MinibexReader.hpp"
 
-#include "allgrasp/system/DefinedVariables.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
