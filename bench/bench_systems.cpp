@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   double sigma = allgrasp::SolverOptions{}.sigma;
   double min_reduction = allgrasp::SolverOptions{}.min_reduction;
   double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
+  bool inherit_bases = true;
+  long max_open_boxes = allgrasp::SolverOptions{}.max_open_boxes;
   std::map<std::string, std::string> expected;
   std::vector<fs::path> files;
   for (int i = 1; i < argc; ++i) {
@@ -79,6 +81,10 @@ int main(int argc, char** argv) {
       sigma = std::stod(argv[++i]);
     } else if (a == "--lp-productive" && i + 1 < argc) {
       lp_productive = std::stod(argv[++i]);
+    } else if (a == "--no-inherited-bases") {
+      inherit_bases = false;
+    } else if (a == "--max-open-boxes" && i + 1 < argc) {
+      max_open_boxes = std::stol(argv[++i]);
     } else if (a == "--time-limit" && i + 1 < argc) {
       time_limit = std::stod(argv[++i]);
     } else if (a == "--expect" && i + 1 < argc) {
@@ -94,8 +100,8 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(files.begin(), files.end());
-  std::printf("%-28s %8s %6s %9s %9s %9s %7s %9s %9s %9s\n", "system", "expected", "found",
-              "certified", "status", "boxes", "graphs", "LPs", "LPs/box", "seconds");
+  std::printf("%-28s %8s %6s %9s %9s %9s %7s %9s %9s %9s %9s\n", "system", "expected", "found",
+              "certified", "status", "boxes", "graphs", "LPs", "LPs/box", "pivots/LP", "seconds");
   for (const auto& file : files) {
     const std::string name = file.filename().string();
     const std::string want = expected.count(name) ? expected[name] : expected_in_file(file);
@@ -109,6 +115,8 @@ int main(int argc, char** argv) {
       options.relaxation_productive_fraction = lp_productive;
       options.relaxation_objective_bases = objective_bases;
       options.min_reduction = min_reduction;
+      options.max_open_boxes = max_open_boxes;
+      options.inherit_objective_bases = inherit_bases;
       options.sigma = sigma;
       options.graph_boxes = graph_boxes;
       options.relaxation_dantzig_pricing = !steepest_edge;
@@ -119,11 +127,12 @@ int main(int argc, char** argv) {
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });
       const auto& st = r.statistics;
-      std::printf("%-28s %8s %6zu %9ld %9s %9ld %7ld %9ld %9.1f %9.3f\n", name.c_str(),
+      std::printf("%-28s %8s %6zu %9ld %9s %9ld %7ld %9ld %9.1f %9.1f %9.3f\n", name.c_str(),
                   want.c_str(), r.solutions.size(), certified,
                   r.status == SolveStatus::kComplete ? "complete" : "stopped", st.boxes_processed,
                   st.boxes_as_graphs, st.lp_solved,
-                  st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0, st.seconds);
+                  st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0,
+                  st.lp_solved ? double(st.lp_pivots) / st.lp_solved : 0.0, st.seconds);
     } catch (const InputError& e) {
       std::printf("%-28s %8s  refused: %s\n", name.c_str(), want.c_str(), e.what());
     }

@@ -135,7 +135,7 @@ TEST_F(Cli, SolvePrintsJson) {
   }
   EXPECT_TRUE(seen[0] && seen[1]) << r.out;
   const json& stats = j.at("stats");
-  for (const char* key : {"boxes_processed", "lp_solved", "wall_seconds", "certified"})
+  for (const char* key : {"boxes_processed", "lp_solved", "lp_pivots", "wall_seconds", "certified"})
     EXPECT_TRUE(stats.contains(key)) << key;
   EXPECT_EQ(stats.at("certified"), 2);
   // A summary line on stderr (not a terminal: no progress line).

@@ -52,6 +52,29 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
   EXPECT_GE(compared, 2) << "the arms' searches no longer split the same boxes both ways";
 }
 
+TEST(InheritedBases, SameCertifiedSolutionsWithFewerPivots) {
+  // The halves of a split box start their LPs from the bases the box's LPs ended in: on the 6R
+  // and the 3-RPR platform, one thread and two, fewer simplex pivots per LP than from the
+  // worker's last LP of each objective, and the same certified solutions.
+  for (const char* name :
+       {"/bench/systems/kin1-6r.mbx", "/bench/systems/planar-3rpr-forward-kinematics.mbx"}) {
+    const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
+    const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
+    for (int threads : {1, 2}) {
+      SolverOptions last, inherited;
+      last.inherit_objective_bases = false;
+      last.threads = inherited.threads = threads;
+      const SolveResult a = solve(lifted, last), b = solve(lifted, inherited);
+      expect_same_solutions(a, b, file);
+      ASSERT_GT(a.statistics.lp_solved, 0) << file;
+      ASSERT_GT(b.statistics.lp_solved, 0) << file;
+      const double per_lp_a = double(a.statistics.lp_pivots) / a.statistics.lp_solved;
+      const double per_lp_b = double(b.statistics.lp_pivots) / b.statistics.lp_solved;
+      EXPECT_LT(per_lp_b, 0.95 * per_lp_a) << file << ", threads " << threads;
+    }
+  }
+}
+
 TEST(DefinedVariables, SameCertifiedSolutionsWithFewerLps) {
   // s and t defined from x and y (named monomials, as in IBEX's Fourbar-icse.bch): judged,
   // split and bounded by LP only on x and y, the search finds the same certified solutions of

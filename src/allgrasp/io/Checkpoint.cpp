@@ -152,6 +152,7 @@ nlohmann::json checkpoint_json(const SearchState& state, const std::string& fing
                   {"boxes_split", s.boxes_split},
                   {"boxes_as_graphs", s.boxes_as_graphs},
                   {"lp_solved", s.lp_solved},
+                  {"lp_pivots", s.lp_pivots},
                   {"lp_infeasible_uncertified", s.infeasible_uncertified},
                   {"lp_bounds_dropped", s.bounds_dropped},
                   {"peak_open_boxes", s.peak_open_boxes},
@@ -216,6 +217,7 @@ SearchState checkpoint_from_json(const nlohmann::json& json, const std::string& 
   // Absent from checkpoints written before it was counted.
   if (stats.contains("boxes_as_graphs")) s.boxes_as_graphs = r.count(stats, "boxes_as_graphs");
   s.lp_solved = r.count(stats, "lp_solved");
+  if (stats.contains("lp_pivots")) s.lp_pivots = r.count(stats, "lp_pivots");
   s.infeasible_uncertified = r.count(stats, "lp_infeasible_uncertified");
   s.bounds_dropped = r.count(stats, "lp_bounds_dropped");
   s.peak_open_boxes = r.count(stats, "peak_open_boxes");

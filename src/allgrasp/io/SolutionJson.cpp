@@ -58,6 +58,7 @@ nlohmann::json solution_json(const PolynomialSystem& system, const SolveResult& 
       {"boxes_split", st.boxes_split},
       {"boxes_as_graphs", st.boxes_as_graphs},
       {"lp_solved", st.lp_solved},
+      {"lp_pivots", st.lp_pivots},
       {"lp_per_box", st.boxes_processed ? double(st.lp_solved) / st.boxes_processed : 0.0},
       {"certified", std::count_if(result.solutions.begin(), result.solutions.end(),
                                   [](const SolutionBox& s) { return s.certified; })},

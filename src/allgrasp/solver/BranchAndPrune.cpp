@@ -97,6 +97,7 @@ class SharedSearch {
     processed_ += s.boxes_processed;
     split_ += s.boxes_split;
     statistics_.lp_solved += s.lp_solved;
+    statistics_.lp_pivots += s.lp_pivots;
     statistics_.boxes_as_graphs += s.boxes_as_graphs;
     statistics_.infeasible_uncertified += s.infeasible_uncertified;
     statistics_.bounds_dropped += s.bounds_dropped;
@@ -114,7 +115,7 @@ class SharedSearch {
 
   // The next box, or nothing when the search is over (no box left and no worker busy that
   // could add one, or a limit reached). A worker that gets a box is busy until finish().
-  std::optional<Box> take(std::size_t worker) {
+  std::optional<OpenBox> take(std::size_t worker) {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       if (!stopped_ && abandoning()) stopped_ = true;
@@ -132,9 +133,9 @@ class SharedSearch {
         ++busy_;
         ++processed_;
         const bool deep = static_cast<long>(queue_.size()) > options_.max_open_boxes;
-        Box box = *(deep ? queue_.pop_newest() : queue_.pop_oldest());
-        in_flight_[worker] = box;
-        return box;
+        OpenBox entry = pop(deep);
+        in_flight_[worker] = entry.box;
+        return entry;
       }
       if (busy_ == 0 && (!wait_for_work_ || closed_)) {
         wake_.notify_all();
@@ -151,13 +152,22 @@ class SharedSearch {
     enum Kind { kDiscarded, kSplit, kSolution, kAbandoned } kind = kDiscarded;
     Box first, second;
     bool graph = false;  // the box was narrowed as a graph (SearchWorker::narrow_as_graph)
+    std::shared_ptr<const ObjectiveBases> bases{};  // of a split box's LPs, for its halves
   };
   void finish(std::size_t worker, Outcome outcome, const LinearRelaxationStatistics& lp_delta) {
     std::lock_guard<std::mutex> lock(mutex_);
     switch (outcome.kind) {
       case Outcome::kSplit:
-        queue_.push(std::move(outcome.second));
-        queue_.push(std::move(outcome.first));
+        if (outcome.bases) {
+          const std::size_t bytes = size_in_bytes(*outcome.bases);
+          if (queued_bases_bytes_ + bytes > kQueuedBasesBudget) {
+            outcome.bases.reset();  // the halves start from the worker's last bases instead
+          } else {
+            queued_bases_bytes_ += bytes;  // half for each half
+          }
+        }
+        queue_.push({std::move(outcome.second), outcome.bases});
+        queue_.push({std::move(outcome.first), std::move(outcome.bases)});
         ++split_;
         break;
       case Outcome::kSolution:
@@ -174,6 +184,7 @@ class SharedSearch {
     --busy_;
     if (outcome.graph) ++statistics_.boxes_as_graphs;
     statistics_.lp_solved += lp_delta.lp_solved;
+    statistics_.lp_pivots += lp_delta.pivots;
     statistics_.infeasible_uncertified += lp_delta.infeasible_uncertified;
     statistics_.bounds_dropped += lp_delta.bounds_dropped;
     note_peak();
@@ -255,14 +266,14 @@ class SharedSearch {
   std::vector<Box> donate(std::size_t max_count) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<Box> out;
-    while (out.size() < max_count && !queue_.empty()) out.push_back(*queue_.pop_oldest());
+    while (out.size() < max_count && !queue_.empty()) out.push_back(pop(false).box);
     return out;
   }
 
   SearchState snapshot() const {
     std::lock_guard<std::mutex> lock(mutex_);
     SearchState state;
-    state.open_boxes.assign(queue_.contents().begin(), queue_.contents().end());
+    for (const auto& entry : queue_.contents()) state.open_boxes.push_back(entry.box);
     for (const auto& b : in_flight_)
       if (b) state.open_boxes.push_back(*b);
     state.certificates = certificates_;
@@ -278,7 +289,8 @@ class SharedSearch {
     SolveResult r;
     r.square = square;
     r.status = stopped_ ? SolveStatus::kStopped : SolveStatus::kComplete;
-    for (const auto& b : queue_.contents()) r.open_boxes.push_back(head(b, system_.form_count));
+    for (const auto& entry : queue_.contents())
+      r.open_boxes.push_back(head(entry.box, system_.form_count));
     for (const auto& b : in_flight_)
       if (b) r.open_boxes.push_back(head(*b, system_.form_count));
     for (const auto& c : certificates_) r.solutions.push_back({c.enclosure, true});
@@ -292,6 +304,19 @@ class SharedSearch {
 
  private:
   void note_peak() { peak_ = std::max(peak_, static_cast<long>(queue_.size()) + busy_); }
+
+  static std::size_t size_in_bytes(const ObjectiveBases& bases) {
+    std::size_t bytes = 0;
+    for (const auto& b : bases) bytes += b.size();
+    return bytes;
+  }
+  // The newest or the oldest box (caller holds the lock), its bases no longer counted.
+  OpenBox pop(bool newest) {
+    OpenBox entry = *(newest ? queue_.pop_newest() : queue_.pop_oldest());
+    if (entry.bases)
+      queued_bases_bytes_ -= std::min(queued_bases_bytes_, size_in_bytes(*entry.bases) / 2);
+    return entry;
+  }
 
   SolverStatistics statistics_locked() const {
     SolverStatistics s = statistics_;
@@ -330,6 +355,10 @@ class SharedSearch {
   mutable std::mutex mutex_;
   std::condition_variable wake_, ended_;
   BoxQueue queue_;
+  // The bases the queued boxes carry, each pair's counted half for each box, at most
+  // kQueuedBasesBudget (MA-I grasp: 74 objectives of 860 columns and rows, 64 kB a split box).
+  static constexpr std::size_t kQueuedBasesBudget = std::size_t{256} << 20;
+  std::size_t queued_bases_bytes_ = 0;
   std::vector<std::optional<Box>> in_flight_;  // per worker: the box it works on
   long busy_ = 0, processed_ = 0, split_ = 0, peak_ = 0;
   bool stopped_ = false, closed_ = false;
@@ -379,12 +408,20 @@ class SearchWorker {
         index_(index) {}
 
   void run() {
-    while (auto box = shared_.take(index_)) {
-      auto outcome = process(*box);
+    while (auto entry = shared_.take(index_)) {
+      warm_ = std::move(entry->bases);
+      auto outcome = process(entry->box);
+      warm_.reset();
       // LP counts since the last box, so that a snapshot's statistics are current.
       const LinearRelaxationStatistics now = relaxation_.statistics();
+      // The halves of a box split after its LPs start theirs from the bases these ended in,
+      // whichever worker takes them and whenever.
+      if (outcome.kind == Outcome::kSplit && now.lp_solved > reported_.lp_solved &&
+          options_.relaxation_objective_bases && options_.inherit_objective_bases)
+        outcome.bases = std::make_shared<const ObjectiveBases>(relaxation_.objective_bases());
       LinearRelaxationStatistics delta = now;
       delta.lp_solved -= reported_.lp_solved;
+      delta.pivots -= reported_.pivots;
       delta.infeasible_uncertified -= reported_.infeasible_uncertified;
       delta.bounds_dropped -= reported_.bounds_dropped;
       reported_ = now;
@@ -402,7 +439,7 @@ class SearchWorker {
 
   // False when the search is stopping and the box was given up half-way.
   bool shrink(Box& box) {
-    relaxation_.start_box();
+    relaxation_.start_box(warm_.get());
     for (int pass = 0; pass < 50 && !box.is_empty(); ++pass) {
       if (shared_.abandoning()) return false;
       const Box before = box;
@@ -576,6 +613,7 @@ class SearchWorker {
   const std::size_t index_;
   LinearRelaxationStatistics reported_;
   std::vector<int> graph_parameters_;  // of the box in hand, when narrow_as_graph proved one
+  std::shared_ptr<const ObjectiveBases> warm_;  // the LP bases the box in hand came with
 };
 
 SharedSearch::SharedSearch(const LiftedSystem& system, const SolverOptions& options,

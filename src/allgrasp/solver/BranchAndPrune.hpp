@@ -45,6 +45,10 @@ struct SolverOptions {
   bool warm_start_relaxation = false;
   // LinearRelaxationContractor::Options::objective_bases.
   bool relaxation_objective_bases = true;
+  // The two halves of a split box start each objective's LP from the basis it ended in on
+  // that box (SharedSearch's queue carries them), instead of from wherever the worker's last
+  // LP of that objective ended.
+  bool inherit_objective_bases = true;
   // LinearRelaxationContractor::Options::dantzig_pricing. One thread, two runs each,
   // alternating, against steepest edge (same boxes within 1%): Kin1.bch 0.158 and 0.185 s
   // against 0.206 and 0.191 s; Bellido 0.44 and 0.58 against 0.54 and 0.54 s; Pramanik 4.2 and
@@ -115,6 +119,7 @@ struct SolverStatistics {
   long open_boxes = 0;
   long solutions = 0;
   long lp_solved = 0;
+  long lp_pivots = 0;  // simplex iterations over all LPs
   long infeasible_uncertified = 0;
   long bounds_dropped = 0;
   long peak_open_boxes = 0;   // queued plus in workers, at the fullest

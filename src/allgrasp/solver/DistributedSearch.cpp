@@ -120,9 +120,10 @@ std::vector<double> encode_state(const SearchState& state) {
     for (const auto& b : *list) put_sized_box(out, b);
   }
   const auto& s = state.statistics;
-  for (double x : {double(s.boxes_processed), double(s.boxes_split), double(s.boxes_as_graphs),
-                   double(s.lp_solved), double(s.infeasible_uncertified), double(s.bounds_dropped),
-                   double(s.peak_open_boxes), s.peak_memory_mb, s.seconds})
+  for (double x :
+       {double(s.boxes_processed), double(s.boxes_split), double(s.boxes_as_graphs),
+        double(s.lp_solved), double(s.lp_pivots), double(s.infeasible_uncertified),
+        double(s.bounds_dropped), double(s.peak_open_boxes), s.peak_memory_mb, s.seconds})
     out.push_back(x);
   return out;
 }
@@ -143,6 +144,7 @@ SearchState decode_state(const std::vector<double>& data, std::size_t size) {
   s.boxes_split = r.count();
   s.boxes_as_graphs = r.count();
   s.lp_solved = r.count();
+  s.lp_pivots = r.count();
   s.infeasible_uncertified = r.count();
   s.bounds_dropped = r.count();
   s.peak_open_boxes = r.count();
@@ -344,6 +346,7 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
           m.boxes_split += s.statistics.boxes_split;
           m.boxes_as_graphs += s.statistics.boxes_as_graphs;
           m.lp_solved += s.statistics.lp_solved;
+          m.lp_pivots += s.statistics.lp_pivots;
           m.infeasible_uncertified += s.statistics.infeasible_uncertified;
           m.bounds_dropped += s.statistics.bounds_dropped;
           m.peak_open_boxes += s.statistics.peak_open_boxes;

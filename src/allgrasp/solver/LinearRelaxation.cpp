@@ -103,6 +103,14 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
 
 LinearRelaxationContractor::~LinearRelaxationContractor() = default;
 
+void LinearRelaxationContractor::start_box(const ObjectiveBases* warm) {
+  productive_.clear();
+  if (warm == nullptr || !options_.objective_bases) return;
+  if (objective_basis_.size() < warm->size()) objective_basis_.resize(warm->size());
+  for (std::size_t slot = 0; slot < warm->size(); ++slot)
+    if (!(*warm)[slot].empty()) objective_basis_[slot] = (*warm)[slot];
+}
+
 std::vector<LinearRow> LinearRelaxationContractor::relaxation(const Box& box) const {
   std::vector<LinearRow> rows = system_.rows;
   for (const auto& s : system_.squares) add_square_cuts(s, box, options_.square_tangents, rows);

@@ -26,6 +26,10 @@ struct LinearRelaxationStatistics {
   long bounds_dropped = 0;          // an LP cut short, or an optimum whose safe bound was unusable
 };
 
+// Per objective (slot 2 k, 2 k + 1: minimise, maximise original variable k), the CLP basis
+// (status per column, then per row) its last LP ended optimal in; empty where there is none.
+using ObjectiveBases = std::vector<std::vector<unsigned char>>;
+
 class LinearRelaxationContractor : public Contractor {
  public:
   struct Options {
@@ -72,7 +76,11 @@ class LinearRelaxationContractor : public Contractor {
 
   void contract(Box& box) override;
   // The next contract() is on a new box (not a further pass on the last one): every LP again.
-  void start_box() { productive_.clear(); }
+  // `warm`, when given, replaces the objectives' bases wherever it has one: those its LPs ended
+  // in on the box this one was split from (see SharedSearch).
+  void start_box(const ObjectiveBases* warm = nullptr);
+  // The bases the LPs ended in so far (the last box's, for the objectives it solved).
+  const ObjectiveBases& objective_bases() const { return objective_basis_; }
   const LinearRelaxationStatistics& statistics() const { return statistics_; }
 
   // The rows of the relaxation over a box: the system's rows and the cuts (exposed for tests).
@@ -96,7 +104,7 @@ class LinearRelaxationContractor : public Contractor {
   // optimum of min x_k moves little from one pass or box to the next, while the optima of
   // consecutive objectives lie far apart (MA-I grasp: 32 pivots per LP from the objective's own
   // basis, 82 from the previous objective's). Empty: none yet, or of another row count.
-  std::vector<std::vector<unsigned char>> objective_basis_;
+  ObjectiveBases objective_basis_;
 };
 
 }  // namespace allgrasp
