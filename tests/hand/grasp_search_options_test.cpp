@@ -108,6 +108,23 @@ TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
   const SolverOptions o = grasp_search_options(hand, p.grasp, f, {});
   EXPECT_TRUE(o.relaxation_objectives.empty());
   EXPECT_TRUE(o.relaxation_angles.empty());
+  EXPECT_EQ(o.relaxation_narrow_enough, 0);
+}
+
+TEST(GraspSearchOptions, OnlyCurvesLeaveOutTheLpsOfNarrowVariables) {
+  // A tenth of sigma on curves (one coupling of four fingers); surfaces keep every LP.
+  Rng rng(3);
+  const HandModel hand = random_ma1_like_hand(rng);
+  const PlantedGrasp p = plant_grasp(hand, rng, 4, {{hand.fingers[0].name, 3, 4}});
+  const GraspFormulation f = formulate_grasp(hand, p.grasp);
+  ASSERT_EQ(f.expected_dimension, 1);
+  SolverOptions given;
+  given.sigma = 0.04;
+  EXPECT_DOUBLE_EQ(grasp_search_options(hand, p.grasp, f, given).relaxation_narrow_enough, 0.004);
+  const Surface surface = surface_with_range(-90, 0);
+  EXPECT_EQ(grasp_search_options(surface.hand, surface.grasp, surface.formulation, given)
+                .relaxation_narrow_enough,
+            0);
 }
 
 }  // namespace

@@ -251,6 +251,31 @@ TEST(Contractor, LinearRelaxationSolvesLinearSystem) {
   EXPECT_GT(relaxation.statistics().lp_solved, 0);
 }
 
+TEST(Contractor, NoLpOnAVariableNarrowEnoughAlready) {
+  // x + y = 1, x - y = 0 over x in [0.4, 0.6], y in [-10, 10]: with narrow_enough 0.5 only y's
+  // LPs run (x, 0.2 wide, keeps its bounds while y is pinned to 0.5); with 0.01 both are pinned.
+  const PolynomialSystem s = linear_system({{1, 1}, {1, -1}}, {1, 0}, Interval(-10, 10));
+  const LiftedSystem lifted = lift(to_normal_form(s));
+  for (double narrow_enough : {0.5, 0.01}) {
+    Box box = lifted.initial_box();
+    box[0] = Interval(0.4, 0.6);
+    LinearRelaxationContractor::Options options;
+    options.narrow_enough = narrow_enough;
+    LinearRelaxationContractor relaxation(lifted, options);
+    relaxation.contract(box);
+    ASSERT_FALSE(box.is_empty());
+    EXPECT_TRUE(box[1].contains(0.5)) << box;
+    EXPECT_LT(box[1].width(), 1e-9) << box;
+    if (narrow_enough > 0.2) {
+      EXPECT_EQ(box[0].lo(), 0.4) << box;
+      EXPECT_EQ(box[0].hi(), 0.6) << box;
+      EXPECT_EQ(relaxation.statistics().lp_solved, 2);
+    } else {
+      EXPECT_LT(box[0].width(), 1e-9) << box;
+    }
+  }
+}
+
 TEST(Contractor, PropagationNarrowsLinearSystem) {
   // x + y = 1, x - y = 0: forward-backward passes narrow both toward 0.5.
   const PolynomialSystem s = linear_system({{1, 1}, {1, -1}}, {1, 0}, Interval(-10, 10));

@@ -89,6 +89,13 @@ SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
   // (four runs each, alternating: the same within the noise).
   if (formulation.expected_dimension > 0)
     options.relaxation_angles = grasp_angles(hand, formulation);
+  // Curves: no LP on a variable already narrower than a tenth of sigma. Two threads, two
+  // runs each, alternating: MA-I grasp-curve 13.5 and 14.4 s (207 boxes, 25 344 LPs) against
+  // 16.5 and 17.6 s (201, 31 480); a fifth 14.2 s (229 boxes), three tenths 20.7 s (405). Not
+  // surfaces: there the narrow variables' LPs tighten the products' facets for the wide ones
+  // (a slice of grasp-4contacts, o1_z in [-0.09, -0.07]: 106 solution boxes against 31 at a
+  // tenth, 33 at a hundredth, in 11.2 and 8.0 s against 8.4 s).
+  if (formulation.expected_dimension == 1) options.relaxation_narrow_enough = 0.1 * options.sigma;
   return options;
 }
 

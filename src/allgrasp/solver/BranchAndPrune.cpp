@@ -386,6 +386,7 @@ LinearRelaxationContractor::Options relaxation_options(const SolverOptions& opti
   o.objectives = options.relaxation_objectives;
   o.angles = options.relaxation_angles;
   o.square_tangents = options.relaxation_square_tangents;
+  o.narrow_enough = options.relaxation_narrow_enough;
   return o;
 }
 

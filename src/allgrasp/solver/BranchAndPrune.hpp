@@ -75,6 +75,8 @@ struct SolverOptions {
   // 65), the same time within the noise; Dietmaier's platform 7.7 against 7.1 s, kin1-6r 0.122
   // against 0.112 s (the same boxes, larger LPs). Grasps keep 3 (grasp_search_options).
   int relaxation_square_tangents = 7;
+  // LinearRelaxationContractor::Options::narrow_enough.
+  double relaxation_narrow_enough = 0;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
   // the LPs that narrowed their bound by this fraction of its width run again. One thread,
   // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx

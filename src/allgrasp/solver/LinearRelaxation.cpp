@@ -256,6 +256,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     const int k = step % count;
     const int direction = step < count ? 1 : -1;
     if (box[k].width() == 0) continue;  // a point cannot shrink
+    if (box[k].width() < options_.narrow_enough) continue;
     if (!objectives.empty() && !objectives[k]) continue;
     const std::size_t slot = static_cast<std::size_t>(2 * k + (direction > 0 ? 0 : 1));
     if (choosy && !productive_[slot]) continue;

@@ -66,6 +66,11 @@ class LinearRelaxationContractor : public Contractor {
     // evenly between them (3: the midpoint). More tangents tighten the relaxation where the
     // squares are wide, at the price of larger LPs (SolverOptions::relaxation_square_tangents).
     int square_tangents = 3;
+    // No LP on an original variable narrower than this (judged as the LPs go): where a
+    // search needs boxes narrower than sigma, not points, a variable far below sigma gains
+    // nothing from its own LPs (grasp curves: see grasp_search_options). Leaving LPs out only
+    // weakens the contraction.
+    double narrow_enough = 0;
   };
   explicit LinearRelaxationContractor(const LiftedSystem& system)
       : LinearRelaxationContractor(system, Options{}) {}
