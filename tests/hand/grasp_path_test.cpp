@@ -143,6 +143,11 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
     EXPECT_EQ(component["path"][0].at("joints").at(c.finger).size(), 4u);
   // The continuation stopped where the curve leaves the joint limits: an end is at a limit.
   const auto& points = component["path"];
+  // Every point within the limits: one piece, the whole path.
+  for (const auto& point : points) EXPECT_TRUE(point.at("within_limits").get<bool>());
+  ASSERT_EQ(component.at("pieces").size(), 1u);
+  EXPECT_EQ(component["pieces"][0][0], 0);
+  EXPECT_EQ(component["pieces"][0][1], static_cast<int>(points.size()) - 1);
   EXPECT_TRUE(!points.front().at("at_limit").empty() || !points.back().at("at_limit").empty());
   // The extent: every path point's joints and the plant's lie within each joint's range over
   // the component, and the ranges within the limits (the file's units: degrees, mm).

@@ -228,6 +228,63 @@ TEST(TraceCurve, ClosedCurveResampledOnTheEquations) {
   }
 }
 
+// The circle with y >= -0.999 in its domain: the bottom arc (|x| < 0.045) lies past the limit,
+// inside the boxes of the cover's bottom row, which also hold admissible points on either
+// side, so the cover is one loop walked through the stretch the limit forbids. Its points there
+// are marked, and the path's pieces are the runs within the limit: one for the loop (started
+// where the path comes back), two once x <= 0.9 also cuts the loop open.
+TEST(TraceCurve, StretchesPastALimitAreNotPieces) {
+  auto curve = [](double t) {
+    return std::vector<double>{std::cos(t), std::sin(t), std::cos(t) * std::sin(t)};
+  };
+  const double sigma = 0.05, spacing = 0.01, bottom = -0.999;
+  for (bool open : {false, true}) {
+    PolynomialSystem limited = circle_system();
+    limited.variables()[1].domain = Interval(bottom, 2);
+    if (open) limited.variables()[0].domain = Interval(-2, 0.9);
+    std::vector<std::vector<double>> samples;
+    for (const auto& p : sample(curve, 0, 2 * M_PI, 20000))
+      if (!open || p[0] <= 0.9) samples.push_back(p);
+    const auto boxes = grid_cover(samples, sigma);
+    const TouchGraph graph = touch_graph(boxes);
+    const auto components = classify_components(boxes, graph);
+    ASSERT_EQ(components.size(), 1u);
+    const EquationProjector projector(limited);
+    const SolutionPath path = trace_curve(projector, boxes, graph, components[0], spacing);
+    EXPECT_EQ(path.closed, !open);
+    const std::size_t n = path.points.size();
+    ASSERT_EQ(path.admissible.size(), n);
+    std::size_t past = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool below = path.points[k][1] < bottom - 1e-9;
+      EXPECT_EQ(path.admissible[k] == 0, below) << "point " << k << " y " << path.points[k][1];
+      past += below;
+    }
+    // The arc past the limit is some 0.09 long (in x, y and z): several points at 0.01.
+    EXPECT_GE(past, 4u);
+    EXPECT_LE(past, 15u);
+    ASSERT_EQ(path.pieces.size(), open ? 2u : 1u);
+    std::size_t in_pieces = 0;
+    for (const auto& [first, last] : path.pieces) {
+      ASSERT_LE(first, last);
+      in_pieces += static_cast<std::size_t>(last - first + 1);
+      for (int k = first; k <= last; ++k) EXPECT_TRUE(path.admissible[k]) << "point " << k;
+    }
+    EXPECT_EQ(in_pieces + past, n);
+    if (!open) {
+      // Rotated: from where the loop comes back within the limit to where it leaves it.
+      EXPECT_EQ(path.pieces[0].first, 0);
+      EXPECT_FALSE(path.admissible[n - 1]);
+    } else {
+      // The ends clipped onto x = 0.9, each piece running from one end to the bottom.
+      EXPECT_EQ(path.pieces[0].first, 0);
+      EXPECT_EQ(path.pieces[1].second, static_cast<int>(n) - 1);
+      EXPECT_NEAR(path.points.front()[0], 0.9, 1e-6);
+      EXPECT_NEAR(path.points.back()[0], 0.9, 1e-6);
+    }
+  }
+}
+
 // Three boxes on the circle are too few for their shape to show; the equations are regular
 // there, so they are a piece of a curve, not a point. At the origin of x^2 + y^2 = 0 (one
 // equation, two variables, but an isolated real solution) the Jacobian vanishes: a point.

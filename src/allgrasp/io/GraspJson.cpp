@@ -161,14 +161,19 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
           }
           joints[m.name] = angles;
         }
-        points.push_back({{"joints", joints},
-                          {"object_pose", matrix_json(config.object_pose, length_unit)},
-                          {"arc_length", arc},
-                          {"at_limit", at_limit}});
+        points.push_back(
+            {{"joints", joints},
+             {"object_pose", matrix_json(config.object_pose, length_unit)},
+             {"arc_length", arc},
+             {"at_limit", at_limit},
+             {"within_limits", p < path.admissible.size() ? path.admissible[p] != 0 : true}});
       }
       j["path"] = points;
       j["closed"] = path.closed;
       j["branch_points"] = path.branch_points;
+      nlohmann::json pieces = nlohmann::json::array();
+      for (const auto& [first, last] : path.pieces) pieces.push_back({first, last});
+      j["pieces"] = pieces;
       j["sections"] = path.sections;
       j["length"] = path.length;
       j["largest_residual"] = path.largest_residual;
@@ -190,7 +195,7 @@ std::string path_csv(const nlohmann::json& result) {
   out << "component,point,arc_length";
   for (const auto& n : names)
     for (int q = 1; q <= 4; ++q) out << "," << n << "_phi" << q;
-  out << ",object_x,object_y,object_z,at_limit\n";
+  out << ",object_x,object_y,object_z,at_limit,within_limits\n";
   const auto& components = result.at("components");
   for (std::size_t c = 0; c < components.size(); ++c) {
     if (!components[c].contains("path")) continue;
@@ -206,7 +211,7 @@ std::string path_csv(const nlohmann::json& result) {
       for (std::size_t k = 0; k < limits.size(); ++k)
         out << (k ? ";" : "") << limits[k].at("finger").get<std::string>() << ":"
             << limits[k].at("joint").get<int>() << ":" << limits[k].at("side").get<std::string>();
-      out << "\n";
+      out << "," << (point.value("within_limits", true) ? 1 : 0) << "\n";
     }
   }
   return out.str();

@@ -20,10 +20,12 @@ namespace allgrasp {
 // "matches_dimension" (local dimension = expected) and "extent": {"joints": {finger: [[lo, hi]
 // per joint]}, "object_origin": [[lo, hi] per axis]} over its boxes, in the grasp file's units
 // (joints within their limits); a traced curve adds "path": [{"joints",
-// "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}]}],
-// "closed", "branch_points" (indices into the path), "sections" (the solution boxes in path
-// order, one list per cross-section of the cover), "length" and "largest_residual". A joint
-// is at a limit when within `limit_tolerance` radians of it.
+// "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}],
+// "within_limits"}], "closed", "branch_points" (indices into the path), "pieces" ([first, last]
+// index pairs: the runs of points within every limit, the stretches a hand can follow),
+// "sections" (the solution boxes in path order, one list per cross-section of the cover),
+// "length" and "largest_residual". A joint is at a limit when within `limit_tolerance` radians
+// of it, or past it (then "within_limits" is false).
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const GraspFormulation& formulation, const SolveResult& result,
                           const nlohmann::json& solve_json, const SolutionAnalysis& analysis = {},

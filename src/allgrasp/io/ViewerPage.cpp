@@ -350,6 +350,8 @@ constexpr const char* kPageScript = R"page((function () {
       text += '\nat a limit: ' + frame.at_limit.map(function (l) {
         return l.finger + ' phi' + l.joint + ' ' + l.side;
       }).join(', ');
+    if (frame.within_limits === false)
+      text += '\npast a joint limit: the hand cannot follow the path here';
     if (current.component && current.component.branch_points &&
         current.component.branch_points.indexOf(index) >= 0)
       text += '\nbranch point';

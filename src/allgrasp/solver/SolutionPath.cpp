@@ -225,6 +225,34 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
     b = std::clamp(b, 0, std::max(0, static_cast<int>(points.size()) - 1));
 }
 
+// SolutionPath::admissible and pieces, a closed path rotated to start where it comes back
+// within the limits so that no piece wraps around.
+void find_pieces(const EquationProjector& projector, SolutionPath& path) {
+  constexpr double kTolerance = 1e-9;  // the points are Newton's: a limit met is met to rounding
+  auto& points = path.points;
+  const std::size_t n = points.size();
+  path.admissible.assign(n, 1);
+  for (std::size_t k = 0; k < n; ++k)
+    path.admissible[k] = projector.admissible(points[k], kTolerance);
+  const auto& a = path.admissible;
+  if (path.closed && n > 0 && std::find(a.begin(), a.end(), 0) != a.end() &&
+      std::find(a.begin(), a.end(), 1) != a.end()) {
+    std::size_t start = 0;  // an admissible point whose predecessor is not
+    while (!(a[start] && !a[(start + n - 1) % n])) ++start;
+    std::rotate(points.begin(), points.begin() + static_cast<long>(start), points.end());
+    std::rotate(path.admissible.begin(), path.admissible.begin() + static_cast<long>(start),
+                path.admissible.end());
+    for (int& b : path.branch_points)
+      b = static_cast<int>((static_cast<std::size_t>(b) + n - start) % n);
+  }
+  path.pieces.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!a[k]) continue;
+    if (k == 0 || !a[k - 1]) path.pieces.emplace_back(static_cast<int>(k), static_cast<int>(k));
+    path.pieces.back().second = static_cast<int>(k);
+  }
+}
+
 }  // namespace
 
 SolutionPath trace_curve(const EquationProjector& projector, const std::vector<Box>& boxes,
@@ -315,6 +343,7 @@ SolutionPath trace_curve(const EquationProjector& projector, const std::vector<B
       path.branch_points.push_back(static_cast<int>(node));
     }
   if (!path.closed) clip_ends(projector, path);
+  find_pieces(projector, path);
   for (const auto& p : path.points)
     path.largest_residual = std::max(path.largest_residual, projector.residual(p));
   path.length = polyline_length(path.points, path.closed);

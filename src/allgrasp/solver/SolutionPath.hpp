@@ -36,6 +36,14 @@ struct SolutionPath {
   std::vector<std::vector<int>> sections;  // the boxes walked, cross-section by cross-section
   double length = 0;                       // arc length in the system's variables
   double largest_residual = 0;             // over the points, after projection
+  // Per point: does it satisfy the inequalities and lie in the domain (joint limits, say)? A
+  // cover's boxes reach past such a limit wherever the curve crosses it, so a curve that leaves
+  // the limits and comes back within a box or two is covered as one component, walked through
+  // the stretch the hand cannot follow.
+  std::vector<char> admissible;
+  // The maximal runs of admissible points, (first, last) indices in path order: the stretches a
+  // hand can follow. A closed path that leaves the limits starts where it comes back.
+  std::vector<std::pair<int, int>> pieces;
 };
 
 // The curve through a component, projected onto `system`'s equations (whose variables are the
