@@ -265,7 +265,7 @@ constexpr const char* kPageScript = R"page((function () {
   function render() { renderer.render(scene, camera); }
 
   // The joint angles along a path, in degrees, with the current position and the points at
-  // a joint limit.
+  // a joint limit (shaded where past one).
   const plot = document.getElementById('plot');
   function drawPlot(item, index) {
     const ns = 'http://www.w3.org/2000/svg';
@@ -296,6 +296,12 @@ constexpr const char* kPageScript = R"page((function () {
     add('text', {x: 2, y: y(hi) + 4, 'font-size': 10}, hi.toFixed(0));
     add('text', {x: 2, y: y(lo), 'font-size': 10}, lo.toFixed(0));
     add('line', {x1: left, y1: y(lo), x2: W - right, y2: y(lo), stroke: '#999'});
+    // Shaded: the points past a joint limit, where the hand cannot follow the path.
+    item.frames.forEach(function (f, k) {
+      if (f.within_limits !== false) return;
+      const x0 = x(Math.max(0, k - 0.5)), x1 = x(Math.min(last, k + 0.5));
+      add('rect', {x: x0, y: top, width: x1 - x0, height: H - top - bottom, fill: '#f8d0d0'});
+    });
     contactFingers.forEach(function (n) {
       const colour = '#' + fingerMaterials[R.hand.fingers.indexOf(fingers[n])].color.getHexString();
       for (let q = 0; q < 4; ++q) {
