@@ -231,8 +231,8 @@ TEST(TraceCurve, ClosedCurveResampledOnTheEquations) {
 // The circle with y >= -0.999 in its domain: the bottom arc (|x| < 0.045) lies past the limit,
 // inside the boxes of the cover's bottom row, which also hold admissible points on either
 // side, so the cover is one loop walked through the stretch the limit forbids. Its points there
-// are marked, and the path's pieces are the runs within the limit: one for the loop (started
-// where the path comes back), two once x <= 0.9 also cuts the loop open.
+// are marked, and the path's pieces are the runs within the limit, each from and to the limit:
+// one for the loop (started where the path comes back), two once x <= 0.9 also cuts it open.
 TEST(TraceCurve, StretchesPastALimitAreNotPieces) {
   auto curve = [](double t) {
     return std::vector<double>{std::cos(t), std::sin(t), std::cos(t) * std::sin(t)};
@@ -271,17 +271,24 @@ TEST(TraceCurve, StretchesPastALimitAreNotPieces) {
       for (int k = first; k <= last; ++k) EXPECT_TRUE(path.admissible[k]) << "point " << k;
     }
     EXPECT_EQ(in_pieces + past, n);
+    // Each piece begins and ends on the limit that cuts it off (the crossings are inserted).
+    auto on_bottom = [&](int k) { return std::fabs(path.points[k][1] - bottom) < 1e-6; };
     if (!open) {
       // Rotated: from where the loop comes back within the limit to where it leaves it.
       EXPECT_EQ(path.pieces[0].first, 0);
       EXPECT_FALSE(path.admissible[n - 1]);
+      EXPECT_TRUE(on_bottom(path.pieces[0].first)) << path.points[path.pieces[0].first][1];
+      EXPECT_TRUE(on_bottom(path.pieces[0].second)) << path.points[path.pieces[0].second][1];
     } else {
       // The ends clipped onto x = 0.9, each piece running from one end to the bottom.
       EXPECT_EQ(path.pieces[0].first, 0);
       EXPECT_EQ(path.pieces[1].second, static_cast<int>(n) - 1);
       EXPECT_NEAR(path.points.front()[0], 0.9, 1e-6);
       EXPECT_NEAR(path.points.back()[0], 0.9, 1e-6);
+      EXPECT_TRUE(on_bottom(path.pieces[0].second)) << path.points[path.pieces[0].second][1];
+      EXPECT_TRUE(on_bottom(path.pieces[1].first)) << path.points[path.pieces[1].first][1];
     }
+    for (const auto& p : path.points) EXPECT_LT(projector.residual(p), 1e-9);
   }
 }
 

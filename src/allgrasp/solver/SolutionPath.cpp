@@ -179,6 +179,30 @@ double polyline_length(const std::vector<std::vector<double>>& points, bool clos
   return length;
 }
 
+// Where the path from `inside` (admissible) to `outside` (not) crosses the inequalities or the
+// domain's bounds: bisection between them, each trial projected onto the equations across the
+// segment, to the last admissible trial.
+std::vector<double> crossing(const EquationProjector& projector, const std::vector<double>& inside,
+                             const std::vector<double>& outside) {
+  std::vector<double> along(inside.size());
+  for (std::size_t i = 0; i < inside.size(); ++i) along[i] = outside[i] - inside[i];
+  std::vector<double> best = inside;
+  double lo = 0, hi = 1;
+  for (int step = 0; step < 40; ++step) {
+    const double t = 0.5 * (lo + hi);
+    std::vector<double> p(inside.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = inside[i] + t * along[i];
+    const auto r = projector.project_across(p, along);
+    if (r.converged && projector.admissible(r.point)) {
+      lo = t;
+      best = r.point;
+    } else {
+      hi = t;
+    }
+  }
+  return best;
+}
+
 // An open path ends where the cover does, and the cover's last boxes may reach past a joint
 // limit, where the curve goes on but the hand cannot: the equations alone put the end points
 // there. Each end outside the inequalities is moved back along the path to where it crosses
@@ -202,53 +226,58 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
     if (points.size() < 2 || projector.admissible(points[outer_index()]) ||
         !projector.admissible(points[inner_index()]))
       continue;
-    const std::vector<double> inner = points[inner_index()], outer = points[outer_index()];
-    std::vector<double> along(inner.size());
-    for (std::size_t i = 0; i < inner.size(); ++i) along[i] = outer[i] - inner[i];
-    std::vector<double> best = inner;
-    double lo = 0, hi = 1;
-    for (int step = 0; step < 40; ++step) {
-      const double t = 0.5 * (lo + hi);
-      std::vector<double> p(inner.size());
-      for (std::size_t i = 0; i < p.size(); ++i) p[i] = inner[i] + t * along[i];
-      const auto r = projector.project_across(p, along);
-      if (r.converged && projector.admissible(r.point)) {
-        lo = t;
-        best = r.point;
-      } else {
-        hi = t;
-      }
-    }
-    points[outer_index()] = best;
+    points[outer_index()] = crossing(projector, points[inner_index()], points[outer_index()]);
   }
   for (int& b : path.branch_points)
     b = std::clamp(b, 0, std::max(0, static_cast<int>(points.size()) - 1));
 }
 
 // SolutionPath::admissible and pieces, a closed path rotated to start where it comes back
-// within the limits so that no piece wraps around.
+// within the limits so that no piece wraps around. Where the path crosses a limit, the
+// crossing (on the limit) is inserted between the points either side, so that each piece
+// begins and ends on the limit that cuts it off, as clip_ends does for the ends.
 void find_pieces(const EquationProjector& projector, SolutionPath& path) {
   constexpr double kTolerance = 1e-9;  // the points are Newton's: a limit met is met to rounding
   auto& points = path.points;
   const std::size_t n = points.size();
-  path.admissible.assign(n, 1);
-  for (std::size_t k = 0; k < n; ++k)
-    path.admissible[k] = projector.admissible(points[k], kTolerance);
-  const auto& a = path.admissible;
-  if (path.closed && n > 0 && std::find(a.begin(), a.end(), 0) != a.end() &&
-      std::find(a.begin(), a.end(), 1) != a.end()) {
+  std::vector<char> a(n);
+  for (std::size_t k = 0; k < n; ++k) a[k] = projector.admissible(points[k], kTolerance);
+  const bool mixed =
+      std::find(a.begin(), a.end(), 0) != a.end() && std::find(a.begin(), a.end(), 1) != a.end();
+  if (path.closed && mixed) {
     std::size_t start = 0;  // an admissible point whose predecessor is not
     while (!(a[start] && !a[(start + n - 1) % n])) ++start;
     std::rotate(points.begin(), points.begin() + static_cast<long>(start), points.end());
-    std::rotate(path.admissible.begin(), path.admissible.begin() + static_cast<long>(start),
-                path.admissible.end());
+    std::rotate(a.begin(), a.begin() + static_cast<long>(start), a.end());
     for (int& b : path.branch_points)
       b = static_cast<int>((static_cast<std::size_t>(b) + n - start) % n);
   }
-  path.pieces.clear();
+  std::vector<std::vector<double>> out;
+  std::vector<char> admissible;
+  std::vector<int> moved(n);  // each old point's new index
+  auto add = [&](std::vector<double> p, char inside) {
+    out.push_back(std::move(p));
+    admissible.push_back(inside);
+  };
+  // A rotated loop comes back within the limits between its last point and its first.
+  if (path.closed && mixed) add(crossing(projector, points[0], points[n - 1]), 1);
   for (std::size_t k = 0; k < n; ++k) {
-    if (!a[k]) continue;
-    if (k == 0 || !a[k - 1]) path.pieces.emplace_back(static_cast<int>(k), static_cast<int>(k));
+    if (k > 0 && a[k] != a[k - 1])
+      add(a[k] ? crossing(projector, points[k], points[k - 1])
+               : crossing(projector, points[k - 1], points[k]),
+          1);
+    moved[k] = static_cast<int>(out.size());
+    add(points[k], a[k]);
+  }
+  for (int& b : path.branch_points)
+    if (b >= 0 && static_cast<std::size_t>(b) < n) b = moved[static_cast<std::size_t>(b)];
+  points = std::move(out);
+  path.admissible = std::move(admissible);
+  path.pieces.clear();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!path.admissible[k]) continue;
+    if (k == 0 || !path.admissible[k - 1])
+      path.pieces.emplace_back(static_cast<int>(k), static_cast<int>(k));
     path.pieces.back().second = static_cast<int>(k);
   }
 }
