@@ -3,6 +3,7 @@
 // into a path, and Newton projection onto the equations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -226,6 +227,20 @@ TEST(TraceCurve, ClosedCurveResampledOnTheEquations) {
     EXPECT_LT(gap, 2 * spacing) << "point " << k;
     EXPECT_GT(gap, 0.3 * spacing) << "point " << k;
   }
+  // Within every bound: one piece, the whole loop.
+  EXPECT_EQ(std::count(path.admissible.begin(), path.admissible.end(), 1),
+            static_cast<long>(path.points.size()));
+  ASSERT_EQ(path.pieces.size(), 1u);
+  EXPECT_EQ(path.pieces[0], std::make_pair(0, static_cast<int>(path.points.size()) - 1));
+  // The same loop outside every bound (y in [1.5, 2]): no piece, and nothing inserted.
+  PolynomialSystem above = circle_system();
+  above.variables()[1].domain = Interval(1.5, 2);
+  const SolutionPath outside =
+      trace_curve(EquationProjector(above), boxes, graph, components[0], spacing);
+  EXPECT_TRUE(outside.pieces.empty());
+  EXPECT_EQ(outside.points.size(), path.points.size());
+  EXPECT_EQ(std::count(outside.admissible.begin(), outside.admissible.end(), 0),
+            static_cast<long>(outside.points.size()));
 }
 
 // The circle with y >= -0.999 in its domain: the bottom arc (|x| < 0.045) lies past the limit,

@@ -22,10 +22,12 @@ namespace allgrasp {
 // (joints within their limits); a traced curve adds "path": [{"joints",
 // "object_pose", "arc_length", "at_limit": [{"finger", "joint" (1..4), "side": lower|upper}],
 // "within_limits"}], "closed", "branch_points" (indices into the path), "pieces" ([first, last]
-// index pairs: the runs of points within every limit, the stretches a hand can follow),
-// "sections" (the solution boxes in path order, one list per cross-section of the cover),
-// "length" and "largest_residual". A joint is at a limit when within `limit_tolerance` radians
-// of it, or past it (then "within_limits" is false).
+// index pairs: the runs of points within every limit, the stretches a hand can follow; a
+// closed path's single piece [0, last] wraps around), "sections" (the solution boxes in the
+// walk's order, one list per cross-section of the cover), "length" and "largest_residual". A
+// joint is at a limit when within `limit_tolerance` radians of it, or past it.
+// "within_limits" is false for a point past any bound of the formulation by more than 1e-9: a
+// joint limit (the others, such as the fingertips' distances, hold wherever the equations do).
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const GraspFormulation& formulation, const SolveResult& result,
                           const nlohmann::json& solve_json, const SolutionAnalysis& analysis = {},

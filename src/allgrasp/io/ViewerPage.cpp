@@ -296,7 +296,7 @@ constexpr const char* kPageScript = R"page((function () {
     add('text', {x: 2, y: y(hi) + 4, 'font-size': 10}, hi.toFixed(0));
     add('text', {x: 2, y: y(lo), 'font-size': 10}, lo.toFixed(0));
     add('line', {x1: left, y1: y(lo), x2: W - right, y2: y(lo), stroke: '#999'});
-    // Shaded: the points past a joint limit, where the hand cannot follow the path.
+    // Shaded: the points past a limit, where the hand cannot follow the path.
     item.frames.forEach(function (f, k) {
       if (f.within_limits !== false) return;
       const x0 = x(Math.max(0, k - 0.5)), x1 = x(Math.min(last, k + 0.5));
@@ -357,7 +357,7 @@ constexpr const char* kPageScript = R"page((function () {
         return l.finger + ' phi' + l.joint + ' ' + l.side;
       }).join(', ');
     if (frame.within_limits === false)
-      text += '\npast a joint limit: the hand cannot follow the path here';
+      text += '\npast a limit: the hand cannot follow the path here';
     if (current.component && current.component.branch_points &&
         current.component.branch_points.indexOf(index) >= 0)
       text += '\nbranch point';

@@ -151,23 +151,18 @@ class SharedSearch {
   struct Outcome {
     enum Kind { kDiscarded, kSplit, kSolution, kAbandoned } kind = kDiscarded;
     Box first, second;
-    bool graph = false;  // the box was narrowed as a graph (SearchWorker::narrow_as_graph)
-    std::shared_ptr<const ObjectiveBases> bases{};  // of a split box's LPs, for its halves
+    bool graph = false;      // the box was narrowed as a graph (SearchWorker::narrow_as_graph)
+    ObjectiveBases bases{};  // of a split box's LPs, for its halves (empty: none)
   };
   void finish(std::size_t worker, Outcome outcome, const LinearRelaxationStatistics& lp_delta) {
     std::lock_guard<std::mutex> lock(mutex_);
     switch (outcome.kind) {
-      case Outcome::kSplit:
-        if (outcome.bases) {
-          const std::size_t bytes = size_in_bytes(*outcome.bases);
-          if (queued_bases_bytes_ + bytes > kQueuedBasesBudget) {
-            outcome.bases.reset();  // the halves start from the worker's last bases instead
-          } else {
-            queued_bases_bytes_ += bytes;  // half for each half
-          }
-        }
-        queue_.push({std::move(outcome.second), outcome.bases});
-        queue_.push({std::move(outcome.first), std::move(outcome.bases)});
+      case Outcome::kSplit: {
+        // Over the budget, the halves start from their workers' last bases instead.
+        std::shared_ptr<const ObjectiveBases> bases = share_within_budget(std::move(outcome.bases));
+        queue_.push({std::move(outcome.second), bases});
+        queue_.push({std::move(outcome.first), std::move(bases)});
+      }
         ++split_;
         break;
       case Outcome::kSolution:
@@ -305,18 +300,22 @@ class SharedSearch {
  private:
   void note_peak() { peak_ = std::max(peak_, static_cast<long>(queue_.size()) + busy_); }
 
-  static std::size_t size_in_bytes(const ObjectiveBases& bases) {
+  // The bases, shared, if those alive (queued or in a worker's hands) leave room for them;
+  // each set gives its bytes back when its last box lets go of it.
+  std::shared_ptr<const ObjectiveBases> share_within_budget(ObjectiveBases bases) {
     std::size_t bytes = 0;
     for (const auto& b : bases) bytes += b.size();
-    return bytes;
+    if (bytes == 0 || live_bases_bytes_->load() + bytes > kBasesBudget) return nullptr;
+    *live_bases_bytes_ += bytes;
+    auto counter = live_bases_bytes_;
+    return std::shared_ptr<const ObjectiveBases>(new ObjectiveBases(std::move(bases)),
+                                                 [counter, bytes](const ObjectiveBases* p) {
+                                                   *counter -= bytes;
+                                                   delete p;
+                                                 });
   }
-  // The newest or the oldest box (caller holds the lock), its bases no longer counted.
-  OpenBox pop(bool newest) {
-    OpenBox entry = *(newest ? queue_.pop_newest() : queue_.pop_oldest());
-    if (entry.bases)
-      queued_bases_bytes_ -= std::min(queued_bases_bytes_, size_in_bytes(*entry.bases) / 2);
-    return entry;
-  }
+  // The newest or the oldest box (caller holds the lock).
+  OpenBox pop(bool newest) { return *(newest ? queue_.pop_newest() : queue_.pop_oldest()); }
 
   SolverStatistics statistics_locked() const {
     SolverStatistics s = statistics_;
@@ -355,10 +354,12 @@ class SharedSearch {
   mutable std::mutex mutex_;
   std::condition_variable wake_, ended_;
   BoxQueue queue_;
-  // The bases the queued boxes carry, each pair's counted half for each box, at most
-  // kQueuedBasesBudget (MA-I grasp: 74 objectives of 860 columns and rows, 64 kB a split box).
-  static constexpr std::size_t kQueuedBasesBudget = std::size_t{256} << 20;
-  std::size_t queued_bases_bytes_ = 0;
+  // The bytes of the LP bases split boxes handed to their halves that are still alive, at
+  // most kBasesBudget (MA-I grasp: 74 objectives of 860 columns and rows, 64 kB a split box).
+  // Shared with the bases' deleters, which may run after the search.
+  static constexpr std::size_t kBasesBudget = std::size_t{256} << 20;
+  std::shared_ptr<std::atomic<std::size_t>> live_bases_bytes_ =
+      std::make_shared<std::atomic<std::size_t>>(0);
   std::vector<std::optional<Box>> in_flight_;  // per worker: the box it works on
   long busy_ = 0, processed_ = 0, split_ = 0, peak_ = 0;
   bool stopped_ = false, closed_ = false;
@@ -419,7 +420,7 @@ class SearchWorker {
       // whichever worker takes them and whenever.
       if (outcome.kind == Outcome::kSplit && now.lp_solved > reported_.lp_solved &&
           options_.relaxation_objective_bases && options_.inherit_objective_bases)
-        outcome.bases = std::make_shared<const ObjectiveBases>(relaxation_.objective_bases());
+        outcome.bases = relaxation_.box_bases();
       LinearRelaxationStatistics delta = now;
       delta.lp_solved -= reported_.lp_solved;
       delta.pivots -= reported_.pivots;

@@ -105,10 +105,22 @@ LinearRelaxationContractor::~LinearRelaxationContractor() = default;
 
 void LinearRelaxationContractor::start_box(const ObjectiveBases* warm) {
   productive_.clear();
+  std::fill(box_basis_.begin(), box_basis_.end(), 0);
   if (warm == nullptr || !options_.objective_bases) return;
   if (objective_basis_.size() < warm->size()) objective_basis_.resize(warm->size());
+  if (box_basis_.size() < warm->size()) box_basis_.resize(warm->size(), 0);
   for (std::size_t slot = 0; slot < warm->size(); ++slot)
-    if (!(*warm)[slot].empty()) objective_basis_[slot] = (*warm)[slot];
+    if (!(*warm)[slot].empty()) {
+      objective_basis_[slot] = (*warm)[slot];
+      box_basis_[slot] = 1;
+    }
+}
+
+ObjectiveBases LinearRelaxationContractor::box_bases() const {
+  ObjectiveBases bases(objective_basis_.size());
+  for (std::size_t slot = 0; slot < bases.size(); ++slot)
+    if (slot < box_basis_.size() && box_basis_[slot]) bases[slot] = objective_basis_[slot];
+  return bases;
 }
 
 std::vector<LinearRow> LinearRelaxationContractor::relaxation(const Box& box) const {
@@ -295,6 +307,9 @@ void LinearRelaxationContractor::contract(Box& box) {
     if (options_.objective_bases && lp_->isProvenOptimal() && lp_->statusExists()) {
       const unsigned char* status = lp_->statusArray();
       objective_basis_[slot].assign(status, status + n + m);
+      if (box_basis_.size() != objective_basis_.size())
+        box_basis_.resize(objective_basis_.size(), 0);
+      box_basis_[slot] = 1;
     }
     ++statistics_.lp_solved;
     if (lp_->isProvenPrimalInfeasible()) {

@@ -86,6 +86,9 @@ class LinearRelaxationContractor : public Contractor {
   void start_box(const ObjectiveBases* warm = nullptr);
   // The bases the LPs ended in so far (the last box's, for the objectives it solved).
   const ObjectiveBases& objective_bases() const { return objective_basis_; }
+  // The bases of this box's objectives since start_box(): those its LPs ended in and those it
+  // was given; empty for the others (left from earlier boxes, wherever those were).
+  ObjectiveBases box_bases() const;
   const LinearRelaxationStatistics& statistics() const { return statistics_; }
 
   // The rows of the relaxation over a box: the system's rows and the cuts (exposed for tests).
@@ -110,6 +113,7 @@ class LinearRelaxationContractor : public Contractor {
   // consecutive objectives lie far apart (MA-I grasp: 32 pivots per LP from the objective's own
   // basis, 82 from the previous objective's). Empty: none yet, or of another row count.
   ObjectiveBases objective_basis_;
+  std::vector<char> box_basis_;  // per slot: objective_basis_ is this box's (box_bases)
 };
 
 }  // namespace allgrasp

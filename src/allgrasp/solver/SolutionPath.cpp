@@ -179,6 +179,11 @@ double polyline_length(const std::vector<std::vector<double>>& points, bool clos
   return length;
 }
 
+// A path point within this of every inequality and domain bound is admissible: the points are
+// Newton's, so a limit met is met to rounding. The same for the ends, the crossings and the
+// pieces, so that a crossing is always found between an admissible point and one that is not.
+constexpr double kLimitTolerance = 1e-9;
+
 // Where the path from `inside` (admissible) to `outside` (not) crosses the inequalities or the
 // domain's bounds: bisection between them, each trial projected onto the equations across the
 // segment, to the last admissible trial.
@@ -193,7 +198,7 @@ std::vector<double> crossing(const EquationProjector& projector, const std::vect
     std::vector<double> p(inside.size());
     for (std::size_t i = 0; i < p.size(); ++i) p[i] = inside[i] + t * along[i];
     const auto r = projector.project_across(p, along);
-    if (r.converged && projector.admissible(r.point)) {
+    if (r.converged && projector.admissible(r.point, kLimitTolerance)) {
       lo = t;
       best = r.point;
     } else {
@@ -214,8 +219,8 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
     auto outer_index = [&] { return end == 0 ? std::size_t{0} : points.size() - 1; };
     auto inner_index = [&] { return end == 0 ? std::size_t{1} : points.size() - 2; };
     // Drop end points while the next one in is also outside.
-    while (points.size() > 2 && !projector.admissible(points[outer_index()]) &&
-           !projector.admissible(points[inner_index()])) {
+    while (points.size() > 2 && !projector.admissible(points[outer_index()], kLimitTolerance) &&
+           !projector.admissible(points[inner_index()], kLimitTolerance)) {
       if (end == 0) {
         points.erase(points.begin());
         for (int& b : path.branch_points) b = std::max(0, b - 1);
@@ -223,8 +228,8 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
         points.pop_back();  // branch points past the end: clamped below
       }
     }
-    if (points.size() < 2 || projector.admissible(points[outer_index()]) ||
-        !projector.admissible(points[inner_index()]))
+    if (points.size() < 2 || projector.admissible(points[outer_index()], kLimitTolerance) ||
+        !projector.admissible(points[inner_index()], kLimitTolerance))
       continue;
     points[outer_index()] = crossing(projector, points[inner_index()], points[outer_index()]);
   }
@@ -237,11 +242,10 @@ void clip_ends(const EquationProjector& projector, SolutionPath& path) {
 // crossing (on the limit) is inserted between the points either side, so that each piece
 // begins and ends on the limit that cuts it off, as clip_ends does for the ends.
 void find_pieces(const EquationProjector& projector, SolutionPath& path) {
-  constexpr double kTolerance = 1e-9;  // the points are Newton's: a limit met is met to rounding
   auto& points = path.points;
   const std::size_t n = points.size();
   std::vector<char> a(n);
-  for (std::size_t k = 0; k < n; ++k) a[k] = projector.admissible(points[k], kTolerance);
+  for (std::size_t k = 0; k < n; ++k) a[k] = projector.admissible(points[k], kLimitTolerance);
   const bool mixed =
       std::find(a.begin(), a.end(), 0) != a.end() && std::find(a.begin(), a.end(), 1) != a.end();
   if (path.closed && mixed) {

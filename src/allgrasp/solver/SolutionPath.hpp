@@ -1,7 +1,8 @@
 // A curve component ordered into a path (design.md section 3, paper section VI-B): the boxes
 // are walked from one end to the other (or around a loop), the walk's points are projected
 // onto the curve by Newton steps on the system's equations and resampled at a chosen arc
-// length spacing.
+// length spacing. Where the path crosses an inequality or a domain bound (a joint limit), the
+// crossing is added, on the bound, and the stretches within every bound are its pieces.
 #pragma once
 
 #include <cstddef>
@@ -42,7 +43,10 @@ struct SolutionPath {
   // the stretch the hand cannot follow.
   std::vector<char> admissible;
   // The maximal runs of admissible points, (first, last) indices in path order: the stretches a
-  // hand can follow. A closed path that leaves the limits starts where it comes back.
+  // hand can follow, each beginning and ending on the bound that cuts it off (the crossings
+  // are inserted among the resampled points, so the spacing is uneven there). A closed path
+  // that leaves the limits is rotated to start where it comes back (`sections` keep the walk's
+  // order); one that never leaves them is one piece, (0, last), which wraps around.
   std::vector<std::pair<int, int>> pieces;
 };
 
