@@ -55,7 +55,8 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
 TEST(InheritedBases, SameCertifiedSolutionsWithFewerPivots) {
   // The halves of a split box start their LPs from the bases the box's LPs ended in: on the 6R
   // and the 3-RPR platform, one thread and two, fewer simplex pivots per LP than from the
-  // worker's last LP of each objective, and the same certified solutions.
+  // worker's last LP of each objective, and the same certified solutions. With no room for
+  // the bases (SolverOptions::inherited_bases_budget 0), exactly the LPs without them.
   for (const char* name :
        {"/bench/systems/kin1-6r.mbx", "/bench/systems/planar-3rpr-forward-kinematics.mbx"}) {
     const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
@@ -72,6 +73,14 @@ TEST(InheritedBases, SameCertifiedSolutionsWithFewerPivots) {
       const double per_lp_b = double(b.statistics.lp_pivots) / b.statistics.lp_solved;
       EXPECT_LT(per_lp_b, 0.95 * per_lp_a) << file << ", threads " << threads;
     }
+    // No room for any bases (budget 0): one thread does exactly the LPs without them.
+    SolverOptions last, no_room;
+    last.inherit_objective_bases = false;
+    last.threads = no_room.threads = 1;
+    no_room.inherited_bases_budget = 0;
+    const SolveResult a = solve(lifted, last), b = solve(lifted, no_room);
+    EXPECT_EQ(a.statistics.lp_solved, b.statistics.lp_solved) << file;
+    EXPECT_EQ(a.statistics.lp_pivots, b.statistics.lp_pivots) << file;
   }
 }
 

@@ -305,7 +305,8 @@ class SharedSearch {
   std::shared_ptr<const ObjectiveBases> share_within_budget(ObjectiveBases bases) {
     std::size_t bytes = 0;
     for (const auto& b : bases) bytes += b.size();
-    if (bytes == 0 || live_bases_bytes_->load() + bytes > kBasesBudget) return nullptr;
+    if (bytes == 0 || live_bases_bytes_->load() + bytes > options_.inherited_bases_budget)
+      return nullptr;
     *live_bases_bytes_ += bytes;
     auto counter = live_bases_bytes_;
     return std::shared_ptr<const ObjectiveBases>(new ObjectiveBases(std::move(bases)),
@@ -355,9 +356,8 @@ class SharedSearch {
   std::condition_variable wake_, ended_;
   BoxQueue queue_;
   // The bytes of the LP bases split boxes handed to their halves that are still alive, at
-  // most kBasesBudget (MA-I grasp: 74 objectives of 860 columns and rows, 64 kB a split box).
-  // Shared with the bases' deleters, which may run after the search.
-  static constexpr std::size_t kBasesBudget = std::size_t{256} << 20;
+  // most SolverOptions::inherited_bases_budget. Shared with the bases' deleters, which may run
+  // after the search.
   std::shared_ptr<std::atomic<std::size_t>> live_bases_bytes_ =
       std::make_shared<std::atomic<std::size_t>>(0);
   std::vector<std::optional<Box>> in_flight_;  // per worker: the box it works on

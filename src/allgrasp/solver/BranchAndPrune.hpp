@@ -49,6 +49,9 @@ struct SolverOptions {
   // that box (SharedSearch's queue carries them), instead of from wherever the worker's last
   // LP of that objective ended.
   bool inherit_objective_bases = true;
+  // At most this many bytes of such bases alive at once (queued, or with a worker); beyond,
+  // the halves start as if inherit_objective_bases were off. MA-I grasp: 64 kB a split box.
+  std::size_t inherited_bases_budget = std::size_t{256} << 20;
   // LinearRelaxationContractor::Options::dantzig_pricing. One thread, two runs each,
   // alternating, against steepest edge (same boxes within 1%): Kin1.bch 0.158 and 0.185 s
   // against 0.206 and 0.191 s; Bellido 0.44 and 0.58 against 0.54 and 0.54 s; Pramanik 4.2 and
