@@ -421,11 +421,7 @@ class SearchWorker {
       if (outcome.kind == Outcome::kSplit && now.lp_solved > reported_.lp_solved &&
           options_.relaxation_objective_bases && options_.inherit_objective_bases)
         outcome.bases = relaxation_.box_bases();
-      LinearRelaxationStatistics delta = now;
-      delta.lp_solved -= reported_.lp_solved;
-      delta.pivots -= reported_.pivots;
-      delta.infeasible_uncertified -= reported_.infeasible_uncertified;
-      delta.bounds_dropped -= reported_.bounds_dropped;
+      const LinearRelaxationStatistics delta = now - reported_;
       reported_ = now;
       shared_.finish(index_, std::move(outcome), delta);
       shared_.report_progress();

@@ -293,8 +293,10 @@ void LinearRelaxationContractor::contract(Box& box) {
     // SafeBound and emptiness from a checked Farkas ray.)
     bool restored = false;
     if (options_.objective_bases) {
-      if (objective_basis_.size() != static_cast<std::size_t>(2 * count))
+      if (objective_basis_.size() != static_cast<std::size_t>(2 * count)) {
         objective_basis_.assign(static_cast<std::size_t>(2 * count), {});
+        box_basis_.assign(objective_basis_.size(), 0);
+      }
       const auto& saved = objective_basis_[slot];
       if (saved.size() == static_cast<std::size_t>(n + m)) {
         lp_->copyinStatus(saved.data());
@@ -307,8 +309,6 @@ void LinearRelaxationContractor::contract(Box& box) {
     if (options_.objective_bases && lp_->isProvenOptimal() && lp_->statusExists()) {
       const unsigned char* status = lp_->statusArray();
       objective_basis_[slot].assign(status, status + n + m);
-      if (box_basis_.size() != objective_basis_.size())
-        box_basis_.resize(objective_basis_.size(), 0);
       box_basis_[slot] = 1;
     }
     ++statistics_.lp_solved;

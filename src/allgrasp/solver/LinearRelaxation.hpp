@@ -26,6 +26,17 @@ struct LinearRelaxationStatistics {
   long bounds_dropped = 0;          // an LP cut short, or an optimum whose safe bound was unusable
 };
 
+// The counts of `later` since `earlier` (a worker's LPs on its last box).
+inline LinearRelaxationStatistics operator-(LinearRelaxationStatistics later,
+                                            const LinearRelaxationStatistics& earlier) {
+  later.lp_solved -= earlier.lp_solved;
+  later.pivots -= earlier.pivots;
+  later.infeasible_certified -= earlier.infeasible_certified;
+  later.infeasible_uncertified -= earlier.infeasible_uncertified;
+  later.bounds_dropped -= earlier.bounds_dropped;
+  return later;
+}
+
 // Per objective (slot 2 k, 2 k + 1: minimise, maximise original variable k), the CLP basis
 // (status per column, then per row) its last LP ended optimal in; empty where there is none.
 using ObjectiveBases = std::vector<std::vector<unsigned char>>;
@@ -84,8 +95,6 @@ class LinearRelaxationContractor : public Contractor {
   // `warm`, when given, replaces the objectives' bases wherever it has one: those its LPs ended
   // in on the box this one was split from (see SharedSearch).
   void start_box(const ObjectiveBases* warm = nullptr);
-  // The bases the LPs ended in so far (the last box's, for the objectives it solved).
-  const ObjectiveBases& objective_bases() const { return objective_basis_; }
   // The bases of this box's objectives since start_box(): those its LPs ended in and those it
   // was given; empty for the others (left from earlier boxes, wherever those were).
   ObjectiveBases box_bases() const;
