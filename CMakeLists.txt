@@ -29,6 +29,8 @@ set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
 file(GLOB_RECURSE ALLGRASP_SOURCES CONFIGURE_DEPENDS src/allgrasp/*.cpp)
 list(FILTER ALLGRASP_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
+# The Python module (python/) links the core into a shared object.
+set_target_properties(allgrasp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(allgrasp_core PUBLIC src)
 target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
 target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
@@ -41,3 +43,4 @@ target_link_libraries(allgrasp PRIVATE allgrasp_core CLI11::CLI11)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+add_subdirectory(python)

@@ -675,6 +675,7 @@ void Search::stop() { shared_->stop(); }
 void Search::close() { shared_->close(); }
 void Search::join() { shared_->join(); }
 bool Search::finished() const { return shared_->finished(); }
+bool Search::wait_for_end(double seconds) { return shared_->wait_for_end(seconds); }
 bool Search::idle() const { return shared_->idle(); }
 long Search::queued() const { return shared_->queued(); }
 long Search::processed() const { return shared_->processed(); }

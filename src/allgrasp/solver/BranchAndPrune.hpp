@@ -180,6 +180,9 @@ class Search {
   void close();  // no more boxes will come: workers end once idle
   void join();   // waits for the workers (after they ended on their own, stop() or close())
   bool finished() const;  // every worker has ended
+  // Waits until every worker has ended or `seconds` have passed; true when they have ended
+  // (a caller that must do something now and then while the search runs, e.g. poll for Ctrl-C).
+  bool wait_for_end(double seconds);
 
   bool idle() const;  // no box queued and none in a worker
   long queued() const;

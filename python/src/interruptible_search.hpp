@@ -1,0 +1,20 @@
+// The search run from Python: the workers search while the interpreter's lock is released, and
+// the calling thread wakes now and then to take Ctrl-C (KeyboardInterrupt) and to call the
+// progress callback, so that other Python threads run meanwhile and an interrupt stops the
+// search cleanly (status stopped, the solutions found so far kept).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include "allgrasp/solver/BranchAndPrune.hpp"
+
+namespace allgrasp::python {
+
+// Like solve(system, options). `progress` (None or a callable taking a dict of the running
+// statistics) is called in the calling thread, at most about four times a second. A
+// KeyboardInterrupt, from Ctrl-C or raised by `progress`, stops the search and the stopped
+// result is returned; any other exception from `progress` stops it and is raised.
+SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions options,
+                                const pybind11::object& progress);
+
+}  // namespace allgrasp::python

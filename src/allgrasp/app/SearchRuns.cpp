@@ -1,0 +1,60 @@
+#include "allgrasp/app/SearchRuns.hpp"
+
+#include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/SolutionJson.hpp"
+#include "allgrasp/solver/SolutionPath.hpp"
+#include "allgrasp/system/AngleArc.hpp"
+#include "allgrasp/system/NormalForm.hpp"
+
+namespace allgrasp {
+
+std::vector<Box> solution_boxes(const SolveResult& result) {
+  std::vector<Box> boxes;
+  boxes.reserve(result.solutions.size());
+  for (const auto& s : result.solutions) boxes.push_back(s.box);
+  return boxes;
+}
+
+SystemSearch prepare_system_search(const PolynomialSystem& system, SolverOptions options,
+                                   bool all_trigonometry_lps) {
+  const NormalForm form = to_normal_form(system);
+  // As `solve`: no LPs on a cosine its sine fixes over the box's arc of the angle (measured in
+  // app/main.cpp).
+  if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
+  return {lift(form), std::move(options)};
+}
+
+nlohmann::json system_search_json(const SystemSearch& search, const SolveResult& result) {
+  const PolynomialSystem& system = search.lifted.form.system;
+  auto json = solution_json(system, result);
+  add_components(
+      json, analyse_solutions(system, solution_boxes(result), system.original_count(), false, 0));
+  return json;
+}
+
+GraspSearch prepare_grasp_search(const HandModel& hand, const Grasp& grasp, SolverOptions options,
+                                 bool sigma_given) {
+  GraspFormulation formulation = formulate_grasp(hand, grasp);
+  // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
+  if (!sigma_given) options.sigma = formulation.expected_dimension <= 0 ? 1e-6 : 0.05;
+  options = grasp_search_options(hand, grasp, formulation, options);
+  LiftedSystem lifted = lift(to_normal_form(formulation.system));
+  return {std::move(formulation), std::move(lifted), std::move(options)};
+}
+
+nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
+                                 const GraspSearch& search, const SolveResult& result,
+                                 double path_spacing) {
+  const GraspFormulation& f = search.formulation;
+  const PolynomialSystem& form = search.lifted.form.system;
+  // As `grasp`: a curve's points every box width by default, and a joint at its limit within
+  // one box width.
+  const SolutionAnalysis analysis = analyse_solutions(
+      f.system, solution_boxes(result), form.original_count(), f.expected_dimension == 1,
+      path_spacing > 0 ? path_spacing : search.options.sigma);
+  return grasp_json(hand, grasp, f, result, solution_json(form, result), analysis,
+                    search.options.sigma);
+}
+
+}  // namespace allgrasp
