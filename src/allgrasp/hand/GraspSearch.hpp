@@ -7,9 +7,9 @@
 
 namespace allgrasp {
 
-// SolverOptions::relaxation_productive_fraction for grasps (measured in GraspSearch.cpp).
+// SolverOptions::relaxation_productive_fraction for grasps (docs/benchmarks.md, "Grasp settings").
 inline constexpr double kGraspProductiveFraction = 0.01;
-// SolverOptions::min_reduction for grasps (measured in GraspSearch.cpp).
+// SolverOptions::min_reduction for grasps (docs/benchmarks.md, "Grasp settings").
 inline constexpr double kGraspMinReduction = 0.1;
 
 // `options` with the grasp's search strategy: each finger's inverse kinematics as a contractor

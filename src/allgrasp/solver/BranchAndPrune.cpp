@@ -450,10 +450,8 @@ class SearchWorker {
         if (box.is_empty()) return true;
       }
       // Krawczyk before the LPs: a box that propagation has narrowed around one solution is
-      // often contracted and certified here, which spares the pass's LPs. One thread, against
-      // after them (the same boxes): Kin1.bch 763 LPs against 874, kin1-6r 712 against 820,
-      // the other benchmarks within 1%; MA-I grasp-points, two threads, 5.1 and 5.1 s against
-      // 5.7 and 5.7 s (7 803 LPs against 7 866).
+      // often contracted and certified here, which spares the pass's LPs (docs/benchmarks.md,
+      // "Krawczyk before the LPs, iterated").
       if (krawczyk_small_enough(box)) {
         iterate_krawczyk(box);
         if (box.is_empty()) return true;
@@ -476,13 +474,9 @@ class SearchWorker {
 
   // Curves and surfaces: a box narrower than sigma is a solution box, and more passes only thin
   // it, once it is seen to hold a solution (Gauss-Newton from its midpoint lands inside it,
-  // within the limits); a box that shows none goes on, and may be emptied. Two threads, one
-  // after the other, stopping at sigma without the check: a generic four-contact MA-I surface
-  // at sigma 0.1 44.7 against 50.0 s (51 178 against 63 917 LPs, the same 547 boxes), MA-I
-  // grasp-curve 44.2 against 46.5 s, but a stray one-box component beside the curve and the
-  // surface. With it the curve's cover is the old one (72 boxes) for 48 733 LPs against 58 254;
-  // grasp-4contacts takes 516 531 LPs (452 s) against 438 625 (412 s) without it. Square
-  // systems go on: a pass may certify.
+  // within the limits); a box that shows none goes on, and may be emptied. Stopping at sigma
+  // without the check leaves stray one-box components beside the set (docs/benchmarks.md,
+  // "Solution boxes seen by Gauss-Newton"). Square systems go on: a pass may certify.
   bool solution_box_already(const Box& box) const {
     if (krawczyk_.applies() || !(box.max_width(system_.original_count) < options_.sigma))
       return false;
@@ -494,9 +488,8 @@ class SearchWorker {
   }
 
   // K applied while it narrows a variable by a tenth, at most 9 times: once K contracts a box
-  // it contracts quadratically. One thread, against K once a pass: Kin1.bch 675 LPs, 0.124 s
-  // against 763, 0.150 s; kin1-6r 632 against 712 LPs; the other benchmarks and MA-I grasps
-  // within 1% of the LPs.
+  // it contracts quadratically, and each iteration is cheap next to an LP pass
+  // (docs/benchmarks.md, "Krawczyk before the LPs, iterated").
   void iterate_krawczyk(Box& box) const {
     for (int k = 0; k < 9 && !box.is_empty(); ++k) {
       const Box before = box;
@@ -546,8 +539,8 @@ class SearchWorker {
     const Box form = head(box, system_.form_count);
     const auto point = krawczyk_.newton(form.midpoint());
     if (!point) return;
-    // Newton from a box's midpoint mostly lands on a solution certified already (MA-I: 181
-    // certificates of its 2 solutions): then only a region holding the whole box is news.
+    // Newton from a box's midpoint mostly lands on a solution certified already (many boxes
+    // reach each root of a grasp): then only a region holding the whole box is news.
     const auto certificate =
         shared_.inside_certified(Box(std::vector<Interval>(point->begin(), point->end())))
             ? krawczyk_.certify_region(form, *point)

@@ -18,14 +18,9 @@ namespace allgrasp {
 
 struct SolverOptions {
   double sigma = 1e-6;  // solution boxes: original variables narrower than this
-  // Another shrink pass while a pass narrows a variable by this fraction. One thread, 0.03
-  // against 0.1 (bench_systems, the same certified roots): Directkin.bch 25.5 and 25.8 s
-  // against 35.7 s (415 boxes, 17 673 LPs against 685, 21 249); Pramanik 4.9 against 6.5 s;
-  // Fourbarbis-1 1.0 against 1.5 s; Dietmaier's 40-posture platform 10.4 against 11.8 s (931
-  // boxes against 1 361); Fourbar 16.3 against 17.1 s; Kin1, Bellido, Dietmaier.bch the same
-  // within the noise. 0.01 and 0.02: Directkin 27.7 and 25.8 s; 0.05: 28.8 s. (Before five
-  // tangents under each square, 0.1 was as good: each pass's cuts are now tighter, so passes pay
-  // longer.) Grasps keep 0.1 (grasp_search_options).
+  // Another shrink pass while a pass narrows a variable by this fraction: with tight cuts under
+  // the squares further passes pay on the Minibex benchmarks; grasps keep kGraspMinReduction.
+  // Measured in docs/benchmarks.md, "Another pass (min-reduction)".
   double min_reduction = 0.03;
   long max_boxes = 0;     // stop after this many boxes (0: no limit)
   int threads = 1;        // workers over one shared box queue, each with its own LP
@@ -50,14 +45,11 @@ struct SolverOptions {
   // LP of that objective ended.
   bool inherit_objective_bases = true;
   // At most this many bytes of such bases alive at once (queued, or with a worker); beyond,
-  // the halves start as if inherit_objective_bases were off. MA-I grasp: 64 kB a split box.
+  // the halves start as if inherit_objective_bases were off (docs/benchmarks.md, "LP bases").
   std::size_t inherited_bases_budget = std::size_t{256} << 20;
-  // LinearRelaxationContractor::Options::dantzig_pricing. One thread, two runs each,
-  // alternating, against steepest edge (same boxes within 1%): Kin1.bch 0.158 and 0.185 s
-  // against 0.206 and 0.191 s; Bellido 0.44 and 0.58 against 0.54 and 0.54 s; Pramanik 4.2 and
-  // 5.7 against 5.1 and 6.7 s; Directkin 53.4 and 60.9 against 59.8 and 55.2 s;
-  // stewart-gough-dietmaier-40 11.3 and 15.2 against 14.8 and 18.9 s. (Before the LPs
-  // were left out box by box for angles, Dietmaier's platform measured 15.3 against 14.4 s.)
+  // LinearRelaxationContractor::Options::dantzig_pricing: as fast as steepest edge or faster on
+  // every benchmark, since warm-started LPs take few pivots (docs/benchmarks.md, "Dantzig
+  // pricing").
   bool relaxation_dantzig_pricing = true;
   // LinearRelaxationContractor::Options::objectives: per original variable, whether the LPs
   // minimise and maximise it (empty: all; grasps leave out joint cosines or sines).
@@ -66,35 +58,23 @@ struct SolverOptions {
   // may leave out (solve passes the system's angles; grasps with curves or surfaces their
   // joints).
   std::vector<AngleVariable> relaxation_angles;
-  // LinearRelaxationContractor::Options::square_tangents. One thread, two runs each way
-  // alternating, 5 against 3 (bench_systems): Directkin.bch 43.5 and 41.3 s against 58.4 and
-  // 59.8 s (685 boxes, 21 249 LPs against 1 057, 30 306); Dietmaier's 40-posture platform 11.8
-  // and 12.3 against 14.1 and 16.0 s (1 361 boxes against 1 463); fewer boxes on Bellido (79
-  // against 95), Fourbar (4 765 against 5 359), cyclohexan3D (47 against 55), Kin1 the same 31.
-  // 7 then gained no more (Directkin 41.0 s, 615 boxes), but does since more passes run on each
-  // box (min_reduction 0.03), against 5, one thread, alternating: Directkin 24.8 and 24.4 s
-  // against 26.5 and 29.8 s (359 boxes, 15 274 LPs against 415, 17 591); fewer boxes on
-  // Dietmaier.bch (2 165 against 2 217), Fourbar (3 373 against 3 475) and Bellido (61 against
-  // 65), the same time within the noise; Dietmaier's platform 7.7 against 7.1 s, kin1-6r 0.122
-  // against 0.112 s (the same boxes, larger LPs). Grasps keep 3 (grasp_search_options).
+  // LinearRelaxationContractor::Options::square_tangents: the Minibex benchmarks' squares are
+  // wide, and seven cuts save more boxes than their larger LPs cost; grasps keep 3
+  // (docs/benchmarks.md, "Tangents under squares").
   int relaxation_square_tangents = 7;
   // LinearRelaxationContractor::Options::narrow_enough.
   double relaxation_narrow_enough = 0;
   // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
-  // the LPs that narrowed their bound by this fraction of its width run again. One thread,
-  // 1e-3 against all LPs (LPs, seconds): Kin1.bch 1430 / 2061, 0.43 / 0.64 s; kin1-6r.mbx
-  // 1330 / 1757, 0.39 / 0.57 s; Dietmaier.bch 212k / 264k, 87 / 118 s; Bellido 7702 / 8500;
-  // Pramanik 14.0k / 19.3k (1581 / 1377 boxes, about the same time); Fourbar 82k / 122k, about
-  // the same time. At 0.01, while CLP still scaled its LPs, Dietmaier.bch did not finish in
-  // 200 s (11 160 boxes against 4 361); unscaled it completes at 0.01 (64.5 s) but no faster
-  // than at 1e-3, nor are the platform, Pramanik or Bellido. Grasps gain most at 0.01 (they
-  // set kGraspProductiveFraction).
+  // the LPs that narrowed their bound by this fraction of its width run again. An LP that
+  // barely moved its bound seldom moves it later; grasps gain most at kGraspProductiveFraction
+  // (docs/benchmarks.md, "Productive LPs").
   double relaxation_productive_fraction = 1e-3;
   bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
   bool certify = true;          // Krawczyk certification of isolated solutions
   // Relative width of a box below which Krawczyk contraction, Newton and certification are
-  // tried (square systems). Small by default: on large boxes they seldom pay for themselves.
-  // Problems whose solutions Newton reaches from far (grasps) set it to infinity.
+  // tried (square systems). Small by default: on large boxes they seldom pay for themselves
+  // (docs/benchmarks.md, "Krawczyk before the LPs, iterated"). Problems whose solutions Newton
+  // reaches from far (grasps) set it to infinity.
   double krawczyk_width = 0.05;
   // Split the original variable with the largest relative smear (KrawczykOperator::
   // largest_smear) instead of the widest one.

@@ -78,10 +78,8 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
     : system_(system), options_(options), lp_(std::make_unique<ClpSimplex>()) {
   lp_->setLogLevel(0);
   // No scaling: the relaxation's rows are already of comparable size (cuts over a box), and
-  // CLP's scaled optimum gives duals whose safe bound (SafeBound) is markedly looser. One
-  // thread, side by side, without against with CLP's default scaling: MA-I grasp-points
-  // complete in 23 boxes, 7 910 LPs, 41 s against 577 boxes, 53 247 LPs, 243 s; Pramanik.bch
-  // 9.9 s against 22 s; Bellido 95 against 259 boxes; Dietmaier's platform the same.
+  // CLP's scaled optimum gives duals whose safe bound (SafeBound) is markedly looser
+  // (docs/benchmarks.md, "CLP without scaling").
   lp_->scaling(0);
   if (!options_.objectives.empty() && options_.objectives.size() != system.original_count)
     throw std::invalid_argument(
@@ -178,12 +176,9 @@ void LinearRelaxationContractor::contract(Box& box) {
     // box, widened so that it never binds. Every slack is then boxed, so the dual simplex
     // can start dual feasible from any basis by moving nonbasic columns to their other bound,
     // where a one-sided slack made CLP add its fake bounds and finish with primal simplex
-    // (in the MA-I grasp search 49% of the time was ClpSimplexPrimal under ClpSimplex::dual,
-    // 0.2% after). Measured one thread, two runs each way, one after the other: MA-I
-    // grasp-points 10.8 and 10.9 s against 11.9 and 11.6 s (23 boxes); Dietmaier's platform,
-    // Kin1 and the MA-I curve within the noise. The LP is not the rigorous object: bounds and
-    // infeasibility come from `rows` (SafeBound), where a multiplier on a missing side is
-    // dropped.
+    // (docs/benchmarks.md, "Finite row sides in the LP"). The LP is not the rigorous object:
+    // bounds and infeasibility come from `rows` (SafeBound), where a multiplier on a missing
+    // side is dropped.
     double lo = 0, hi = 0, scale = 0;
     for (int t = 0; t < length[i]; ++t) {
       const double a = value[t], l = box[index[t]].lo(), h = box[index[t]].hi();
@@ -210,10 +205,10 @@ void LinearRelaxationContractor::contract(Box& box) {
                                 length.data());
   lp_->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(),
                    row_hi.data());
-  // An LP from a warm basis takes some 80 pivots here (MA-I grasp: 629 rows, 231 columns), but
-  // a degenerate one was seen to run for minutes (CLP's default limit is 2^31 pivots), which
-  // also kept the search from stopping at its time limit. An LP cut short gives no bound, which
-  // is always safe.
+  // An LP from a warm basis takes a few dozen pivots, but a degenerate one was seen to run for
+  // minutes under CLP's default limit (2^31 pivots), which also kept the search from stopping at
+  // its time limit (docs/benchmarks.md, "Finite row sides in the LP"). An LP cut short gives no
+  // bound, which is always safe.
   lp_->setMaximumIterations(10 * (n + m) + 1000);
   // The relaxation of the next box (or pass) has the same columns and nearly always the same
   // rows: start from the last basis instead of the slack one. Only the LP's speed depends on
@@ -262,8 +257,7 @@ void LinearRelaxationContractor::contract(Box& box) {
     productive_.assign(static_cast<std::size_t>(2 * count), 1);
   // Every minimum first, then every maximum: consecutive LPs end at nearby vertices, so an LP
   // that has no basis of its own yet (objective_basis_) starts closer to its optimum than when
-  // alternating min x_k, max x_k (measured before those bases, one thread, side by side:
-  // Bellido 0.80 s against 1.0 s, Kin1 about the same).
+  // alternating min x_k, max x_k (docs/benchmarks.md, "LP bases").
   for (int step = 0; step < 2 * count; ++step) {
     const int k = step % count;
     const int direction = step < count ? 1 : -1;
@@ -279,18 +273,13 @@ void LinearRelaxationContractor::contract(Box& box) {
     if (previous >= 0) lp_->setObjectiveCoefficient(previous, 0.0);
     lp_->setObjectiveCoefficient(k, direction);
     previous = k;
-    // Dual simplex also after an objective change: measured on Dietmaier's platform it
-    // finds 31 solutions in the time the warm primal finds 21 (its duals give tighter safe
-    // bounds), and it leaves Farkas rays for infeasible LPs. Keeping CLP's work areas between
-    // the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP; its
-    // factorization too (2) while the basis is the one the previous LP ended in: one thread,
-    // Bellido 2.5 s against 4.4 s, the 40-posture platform 36 s against 54 s, Kin1 1.1 s
-    // against 1.4 s. An objective's own last optimal basis is a far better start still, even
-    // though CLP must factorize it afresh (1, not 3): one thread, side by side, against the
-    // previous objective's basis, MA-I grasp-points 17.0 against 30.5 s (same 23 boxes);
-    // Pramanik 5.8 against 9.2 s; Dietmaier's platform 15.7 against 22.5 s; Bellido 0.56
-    // against 0.99 s; Kin1 0.36 against 0.44 s. (Whatever CLP returns, bounds come from
-    // SafeBound and emptiness from a checked Farkas ray.)
+    // Dual simplex also after an objective change: its duals give tighter safe bounds than the
+    // warm primal's, and it leaves Farkas rays for infeasible LPs. Keeping CLP's work areas
+    // between the objectives of one relaxation (startFinishOptions 1) halves the cost of an LP;
+    // its factorization too (2) while the basis is the one the previous LP ended in. An
+    // objective's own last optimal basis is a far better start still, even though CLP must
+    // factorize it afresh (1, not 3). Measured in docs/benchmarks.md, "LP bases". (Whatever
+    // CLP returns, bounds come from SafeBound and emptiness from a checked Farkas ray.)
     bool restored = false;
     if (options_.objective_bases) {
       if (objective_basis_.size() != static_cast<std::size_t>(2 * count)) {

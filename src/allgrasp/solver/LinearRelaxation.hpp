@@ -47,8 +47,8 @@ class LinearRelaxationContractor : public Contractor {
     // Tests only: take CLP's optimum as the bound, as a naive solver would. Unsound.
     bool rigorous = true;
     // Start each relaxation's first LP from the basis the previous one ended in (same columns,
-    // nearly always the same rows). Measured (one thread, side by side): MA-I grasp-points 299
-    // against 376 s; Bellido 4.2 / 4.6 s, Kin1 0.65 / 0.76 s, but Pramanik 81 / 62 s.
+    // nearly always the same rows). It helps grasps and hurts some Minibex systems, so only
+    // grasps set it (docs/benchmarks.md, "LP bases").
     bool warm_start = false;
     // After a box's first relaxation, solve only the LPs (variable and direction) that
     // narrowed their bound by at least this fraction of its width the last time (0: all).
@@ -119,8 +119,8 @@ class LinearRelaxationContractor : public Contractor {
   std::vector<char> productive_;
   // Per objective (slot 2 k, 2 k + 1 as productive_), the optimal basis of its last LP: the
   // optimum of min x_k moves little from one pass or box to the next, while the optima of
-  // consecutive objectives lie far apart (MA-I grasp: 32 pivots per LP from the objective's own
-  // basis, 82 from the previous objective's). Empty: none yet, or of another row count.
+  // consecutive objectives lie far apart (docs/benchmarks.md, "LP bases"). Empty: none yet, or
+  // of another row count.
   ObjectiveBases objective_basis_;
   std::vector<char> box_basis_;  // per slot: objective_basis_ is this box's (box_bases)
 };

@@ -7,10 +7,9 @@ namespace allgrasp {
 // Keeps freed memory in the process for reuse instead of returning it to the system at once.
 // CLP allocates its factorization's work areas anew at each refactorization (CoinFactorization::
 // getAreas), and with glibc's defaults a worker thread's arena is trimmed after each free
-// (madvise) and grows again through page faults: half the time of IBEX's Bellido.bch on one
-// thread (1.7 s with this setting against 3.2 s), some 10% on Dietmaier's platform. Programs
-// that embed the solver should call it too. Returns false where the allocator has no such
-// setting.
+// (madvise) and grows again through page faults, which can take half a search's time
+// (docs/benchmarks.md, "Allocator"). Programs that embed the solver should call it too.
+// Returns false where the allocator has no such setting.
 bool keep_freed_memory_for_reuse();
 
 }  // namespace allgrasp

@@ -445,11 +445,9 @@ class Parser {
   // is written as u^n with a new auxiliary variable u and the equation u = a + b x y + c z
   // (kept only where the constraint is a sum of such squares, keep_named_sums): expanded, its
   // relaxation has a product per pair of terms and loses that the square is never negative
-  // (IBEX Directkin.bch, whose squared rotated coordinates expand to 49 auxiliaries: complete
-  // in 58 s on one thread instead of unfinished at 120 s). A linear sum stays expanded: the
-  // squares of the variables it shares with other constraints cancel in the LP's linear
-  // combinations (the planar 3-RPR platform: 29 boxes named against 13), as does a
-  // one-variable sum, (x - a)^2, which is as tight expanded. Only over bounded variables: u's
+  // (docs/benchmarks.md, "Named squared sums"). A linear sum stays expanded: the squares of the
+  // variables it shares with other constraints cancel in the LP's linear combinations, as does
+  // a one-variable sum, (x - a)^2, which is as tight expanded. Only over bounded variables: u's
   // domain comes from theirs, and a variable given no domain must stay bounded by the
   // constraints quadratic in it (DomainBounds), which an equation linear in it would hide.
   Polynomial named_if_a_sum(Polynomial base, int line) {
@@ -476,7 +474,7 @@ class Parser {
   // The constraint with its named sums, if each occurs only in even powers whose coefficients
   // have one sign (a sum of squares, bounded below, which the named form relaxes tightly);
   // otherwise with them expanded again: in a difference of squares such as Pramanik.bch's
-  // -u^2 + v^2 + w^2 = 0 the expanded terms cancel (named: 18 897 boxes against 1 493).
+  // -u^2 + v^2 + w^2 = 0 the expanded terms cancel (docs/benchmarks.md, "Named squared sums").
   Polynomial keep_named_sums(Polynomial p, int line) const {
     int sign = 0;
     bool convex = true, any = false;
