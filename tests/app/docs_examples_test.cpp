@@ -1,0 +1,84 @@
+// The complete examples of docs/formats.md and the README are files the program reads: the
+// hand and grasp YAML blocks of docs/formats.md, the grasp of the README's first grasp (with the
+// shipped examples/ma1-hand.yaml), and formats.md's hand equals that shipped file, so that a
+// newcomer who copies them gets a grasp the program accepts, of the dimension the text says.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/program_test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using allgrasp::test::read_text;
+
+const fs::path kSource(ALLGRASP_SOURCE_DIR);
+
+// The ```yaml blocks of a Markdown file, in order.
+std::vector<std::string> yaml_blocks(const fs::path& file) {
+  const std::string text = read_text(file);
+  EXPECT_FALSE(text.empty()) << "cannot read " << file;
+  std::vector<std::string> blocks;
+  const std::regex block("```yaml\n([\\s\\S]*?)```");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), block);
+       it != std::sregex_iterator(); ++it)
+    blocks.push_back((*it)[1]);
+  return blocks;
+}
+
+// The file's lines other than comment lines (a shipped file may carry a header).
+std::string without_comment_lines(const std::string& text) {
+  std::string out, line;
+  std::istringstream in(text);
+  while (std::getline(in, line))
+    if (line.rfind('#', 0) != 0) out += line + "\n";
+  return out;
+}
+
+class DocsExamples : public allgrasp::test::ProgramTest {
+ protected:
+  // `allgrasp export GRASP` from the folder `folder`: exit status and first line of stdout.
+  std::pair<int, std::string> export_grasp(const fs::path& folder, const std::string& grasp) {
+    const fs::path out = dir_ / "export.txt";
+    const std::string command = "cd '" + folder.string() + "' && '" + ALLGRASP_BINARY +
+                                "' export '" + grasp + "' > '" + out.string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    const std::string text = read_text(out);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.substr(0, text.find('\n'))};
+  }
+};
+
+TEST_F(DocsExamples, FormatsHandAndGraspAreReadAsTheTextSays) {
+  const auto blocks = yaml_blocks(kSource / "docs" / "formats.md");
+  ASSERT_GE(blocks.size(), 2u) << "docs/formats.md: a hand and a grasp example";
+  EXPECT_EQ(blocks[0], without_comment_lines(read_text(kSource / "examples" / "ma1-hand.yaml")))
+      << "the hand example of docs/formats.md is examples/ma1-hand.yaml";
+  std::ofstream(dir_ / "ma1-hand.yaml") << blocks[0];
+  std::ofstream(dir_ / "grasp.yaml") << blocks[1];
+  const auto [status, head] = export_grasp(dir_, "grasp.yaml");
+  EXPECT_EQ(status, 0) << head;
+  EXPECT_NE(head.find("on hand ma1"), std::string::npos) << head;
+  EXPECT_NE(head.find("expected dimension 2"), std::string::npos) << head;
+}
+
+TEST_F(DocsExamples, ReadmeFirstGraspIsReadWithTheShippedHand) {
+  const auto blocks = yaml_blocks(kSource / "README.md");
+  ASSERT_GE(blocks.size(), 1u) << "README.md: the first grasp";
+  fs::create_directories(dir_ / "examples");
+  fs::copy_file(kSource / "examples" / "ma1-hand.yaml", dir_ / "examples" / "ma1-hand.yaml");
+  std::ofstream(dir_ / "pinch.yaml") << blocks[0];
+  const auto [status, head] = export_grasp(dir_, "pinch.yaml");
+  EXPECT_EQ(status, 0) << head;
+  EXPECT_NE(head.find("expected dimension 2"), std::string::npos) << head;
+}
+
+}  // namespace
