@@ -48,12 +48,9 @@ foreach(test_file ${test_files})
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};ALLGRASP_BINARY=$<TARGET_FILE:allgrasp>;ALLGRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
 
-# The example of the README runs as shown (the plot only where matplotlib is installed), where
-# the MA-I hand it loads is (../shared/data, not in a fresh clone).
-if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/data/ma1/hand.yaml)
+# The example runs (the plot only where matplotlib is installed).
 add_test(NAME python.example_ma1_grasp
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/ma1_grasp.py
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python.example_ma1_grasp PROPERTIES
-  LABELS python TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
-endif()
+  LABELS python TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")

@@ -111,6 +111,6 @@ PYBIND11_MODULE(_core, m) {
   m.def("keep_freed_memory_for_reuse", &keep_freed_memory_for_reuse,
         R"(Keeps freed memory in the process for reuse instead of returning it to the system at
 once (glibc's malloc settings, process-wide), as the command line does: the LP solver
-allocates anew at each refactorization, and without it a search can take up to twice as long.
-Returns False where the allocator has no such setting.)");
+allocates anew at each refactorization (docs/benchmarks.md, "Allocator"). Returns False where
+the allocator has no such setting.)");
 }

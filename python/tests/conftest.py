@@ -1,7 +1,7 @@
 """Where the tests find the package, the command line and the data. CTest sets
 ALLGRASP_BINARY and ALLGRASP_SOURCE_DIR (python/CMakeLists.txt); run by hand, they default to
-the checkout's build/. The MA-I hand and grasps are written here (the numbers of
-../shared/data/ma1, which a fresh clone does not have), so that the suite runs anywhere."""
+the checkout's build/. The MA-I grasps are written here (the numbers of ../shared/data/ma1,
+which a fresh clone does not have) beside the shipped hand, so that the suite runs anywhere."""
 
 import json
 import os
@@ -14,23 +14,8 @@ SOURCE_DIR = pathlib.Path(os.environ.get("ALLGRASP_SOURCE_DIR",
                                          pathlib.Path(__file__).resolve().parents[2]))
 BINARY = pathlib.Path(os.environ.get("ALLGRASP_BINARY", SOURCE_DIR / "build" / "allgrasp"))
 
-# ../shared/data/ma1/hand.yaml: the MA-I hand of the paper's experiments (mm, deg).
-MA1_HAND = """name: ma1
-units: {length: mm, angle: deg}
-fingers:
-  - {name: ring, base: [9.5, -67.0, 197.55], abduction_axis: [1, 0, 0], zero_flexion_axis: [0, 1, 0],
-     phalanges: [76.66, 56.0], tip: [0, 27.856821097374684, 19.1514], tip_normal: [0, 0, 1],
-     limits: [[-15, 15], [-90, 0], [0, 90], [0, 90]]}
-  - {name: middle, base: [9.5, 0.0, 197.55], abduction_axis: [1, 0, 0], zero_flexion_axis: [0, 1, 0],
-     phalanges: [76.66, 56.0], tip: [0, 27.856821097374684, 19.151651859208762], tip_normal: [0, 0, 1],
-     limits: [[-15, 15], [-90, 0], [0, 90], [0, 90]]}
-  - {name: index, base: [9.5, 67.0, 197.55], abduction_axis: [1, 0, 0], zero_flexion_axis: [0, 1, 0],
-     phalanges: [76.66, 56.0], tip: [0, 27.856821097374684, 19.151651859208762], tip_normal: [0, 0, 1],
-     limits: [[-15, 15], [-90, 0], [0, 90], [0, 90]]}
-  - {name: thumb, base: [40.1650, 30.012, 66.8142], abduction_axis: [-1, 0, 0], zero_flexion_axis: [0, -1, 0],
-     phalanges: [76.66, 66.0], tip: [0, 34.762406989603285, 19.508283467663215], tip_normal: [0, 0, 1],
-     limits: [[-15, 15], [90, 270], [0, 90], [0, 90]]}
-"""
+# The MA-I hand of the paper's experiments (mm, deg), as shipped.
+MA1_HAND = (SOURCE_DIR / "examples" / "ma1-hand.yaml").read_text()
 
 # ../shared/data/ma1/grasp-points.yaml: two isolated configurations (the README's demo).
 DEMO_CONTACTS = [

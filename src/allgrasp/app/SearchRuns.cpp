@@ -19,8 +19,8 @@ std::vector<Box> solution_boxes(const SolveResult& result) {
 SystemSearch prepare_system_search(const PolynomialSystem& system, SolverOptions options,
                                    bool all_trigonometry_lps) {
   const NormalForm form = to_normal_form(system);
-  // As `solve`: no LPs on a cosine its sine fixes over the box's arc of the angle (measured in
-  // app/main.cpp).
+  // As `solve`: no LPs on a cosine its sine fixes over the box's arc of the angle, or the
+  // reverse (docs/benchmarks.md, "Trigonometric LPs left out").
   if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
   return {lift(form), std::move(options)};
 }
