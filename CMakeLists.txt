@@ -19,6 +19,12 @@ find_package(Threads REQUIRED)
 # Distributed search over the ranks of an MPI job (OpenMPI from Debian).
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
+# Robot descriptions: URDF through urdfdom (which reports through console_bridge), MuJoCo MJCF
+# through tinyxml2 (Debian liburdfdom-dev, libtinyxml2-dev).
+# (Their CMake packages, not pkg-config: urdfdom's .pc file gives /usr/include in a form CMake
+# does not recognise as a system folder, and an explicit -I/usr/include breaks libstdc++.)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED CONFIG)
 
 # Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
 # contraction into FMA or fast-math reassociation would break them.
@@ -32,7 +38,7 @@ add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
 target_include_directories(allgrasp_core PUBLIC src)
 target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
 target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
-                      Threads::Threads MPI::MPI_CXX)
+                      Threads::Threads MPI::MPI_CXX urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
 add_executable(allgrasp src/allgrasp/app/main.cpp)
 target_compile_options(allgrasp PRIVATE ${ALLGRASP_WARNINGS})
