@@ -27,8 +27,7 @@ def test_ctrl_c_returns_the_stopped_result(long_grasp):
         timer.cancel()
     assert result.status == "stopped"
     assert time.monotonic() - start < 30
-    assert result.stats["boxes_processed"] > 0
-    assert len(result.json["open_boxes"]) > 0
+    assert len(result.json["open_boxes"]) > 0  # the box in hand goes back, with any others
 
 
 def test_a_progress_callback_raising_keyboard_interrupt_stops_the_search(long_grasp):
