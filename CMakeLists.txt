@@ -24,7 +24,22 @@ find_package(GTest REQUIRED)
 # contraction into FMA or fast-math reassociation would break them.
 set(ALLGRASP_FP_FLAGS -ffp-contract=off -fno-fast-math -frounding-math)
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
-set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
+set(ALLGRASP_WARNINGS -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+# Sanitized builds (docs/reliability.md): -DALLGRASP_SANITIZE=address,undefined or =thread
+# instruments every target of the project; any report aborts the program, so a test fails.
+set(ALLGRASP_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+if(ALLGRASP_SANITIZE)
+  add_compile_options(-fsanitize=${ALLGRASP_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(-fsanitize=${ALLGRASP_SANITIZE})
+endif()
+# libFuzzer harnesses of the readers (fuzz/, clang only): -DALLGRASP_FUZZ=ON; the library gets
+# the fuzzer's coverage instrumentation.
+option(ALLGRASP_FUZZ "build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+if(ALLGRASP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 file(GLOB_RECURSE ALLGRASP_SOURCES CONFIGURE_DEPENDS src/allgrasp/*.cpp)
 list(FILTER ALLGRASP_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
@@ -41,3 +56,6 @@ target_link_libraries(allgrasp PRIVATE allgrasp_core CLI11::CLI11)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(ALLGRASP_FUZZ)
+  add_subdirectory(fuzz)
+endif()

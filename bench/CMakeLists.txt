@@ -13,5 +13,13 @@ target_compile_definitions(local_ik_baseline PRIVATE
 add_executable(solution_set_sample solution_set_sample.cpp)
 target_compile_options(solution_set_sample PRIVATE ${ALLGRASP_WARNINGS})
 target_link_libraries(solution_set_sample PRIVATE allgrasp_core)
-add_custom_target(benchmarks DEPENDS bench_systems bench_components local_ik_baseline
+add_custom_target(benchmarks DEPENDS bench_systems bench_components local_ik_baseline stress
                                      solution_set_sample)
+# Planted stress (docs/reliability.md): the CI-sized run is a test, the long run a `long` one.
+add_executable(stress stress.cpp stress_grasps.cpp)
+target_compile_options(stress PRIVATE ${ALLGRASP_WARNINGS})
+target_link_libraries(stress PRIVATE allgrasp_core)
+add_test(NAME bench.stress COMMAND stress --systems 40 --grasps 1)
+set_tests_properties(bench.stress PROPERTIES LABELS stress TIMEOUT 600)
+add_test(NAME bench.stress_long COMMAND stress --long)
+set_tests_properties(bench.stress_long PROPERTIES LABELS long TIMEOUT 86400)

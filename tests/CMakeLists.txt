@@ -23,9 +23,16 @@ allgrasp_layer_test(interval PkgConfig::MPFR)
 allgrasp_layer_test(system)
 allgrasp_layer_test(solver)
 allgrasp_layer_test(hand)
+# The fuzzers' corpora and past crashes replayed (fuzz_regressions_test.cpp).
+target_include_directories(test_hand PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 allgrasp_layer_test(app)
 if(TARGET test_app)
   add_dependencies(test_app allgrasp)
+  # 100 kill-and-resume trials (docs/reliability.md); make test runs 3 of them.
+  add_test(NAME app.FaultsLong.RandomKillsAndResumes
+           COMMAND test_app --gtest_filter=Scale.RandomKillsAndResumesLoseNothing)
+  set_tests_properties(app.FaultsLong.RandomKillsAndResumes PROPERTIES LABELS long TIMEOUT 7200
+                       ENVIRONMENT ALLGRASP_FAULT_TRIALS=100)
 endif()
 
 # The viewer in headless Chromium (Debian packages chromium, libjs-three, libpng-dev).

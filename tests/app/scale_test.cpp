@@ -2,7 +2,8 @@
 // what one process finds; a search killed with SIGKILL at random moments and resumed from its
 // checkpoint each time ends with the uninterrupted answer; SIGINT stops with status stopped
 // and a checkpoint that resumes to that answer; bad checkpoints are refused (exit 2, the file
-// named); --max-open-boxes bounds the queue.
+// named); --max-open-boxes bounds the queue. Faults (issue #28): random kills and resumes, an
+// unwritable checkpoint, a full disk, damaged checkpoints.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,6 +13,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -332,6 +335,13 @@ TEST_F(Scale, BadCheckpointsAreRefusedNamingTheFile) {
             0);
   json j = json::parse(read_text(own));
   ASSERT_FALSE(j.at("open_boxes").empty());
+  // Any change to a checkpoint breaks its checksum.
+  json edited = j;
+  edited["open_boxes"][0][0] = "0x1p-1";
+  refused("edited.checkpoint", edited.dump(), "checksum");
+  // The content checks, on version-1 files (no checksum).
+  j["version"] = 1;
+  j.erase("checksum");
   json short_box = j;
   short_box["open_boxes"][0] = json::array({"0x1p+0", "0x1p+1"});
   refused("box.checkpoint", short_box.dump(), "open_boxes[0]");
@@ -358,6 +368,159 @@ TEST_F(Scale, OpenBoxLimitKeepsTheQueueShort) {
   EXPECT_LT(deep.at("stats").at("peak_open_boxes").get<long>(),
             wide.at("stats").at("peak_open_boxes").get<long>());
   EXPECT_GT(wide.at("stats").at("peak_memory_mb").get<double>(), 0.0);
+}
+
+// Faults (issue #28, docs/reliability.md). Each trial is a fresh search with checkpoints,
+// killed with SIGKILL at random moments (up to four times, resumed after each), then run to
+// its end: it must end with the uninterrupted answer. ALLGRASP_FAULT_TRIALS sets the number
+// of trials (3 here; the `long` test runs 100).
+TEST_F(Scale, RandomKillsAndResumesLoseNothing) {
+  const char* wanted = std::getenv("ALLGRASP_FAULT_TRIALS");
+  const int trials = wanted ? std::max(1, std::atoi(wanted)) : 3;
+  const std::vector<std::string> systems = {kKin1, kCyclohexane};
+  for (std::size_t k = 0; k < systems.size(); ++k)
+    ASSERT_EQ(run({"solve", systems[k], "--threads", "2", "--json",
+                   path("full" + std::to_string(k) + ".json")})
+                  .status,
+              0);
+  std::mt19937 rng(28);
+  int kills = 0, finished_before_the_kill = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const std::size_t which = static_cast<std::size_t>(trial) % systems.size();
+    const std::string checkpoint = path("trial.checkpoint");
+    fs::remove(checkpoint);
+    // Kill moments up to about the length of a whole search here (0.3-1 s under load).
+    std::uniform_int_distribution<int> delay_ms(5, 700), kill_count(1, 4);
+    const int planned = kill_count(rng);
+    for (int attempt = 0;; ++attempt) {
+      ASSERT_LT(attempt, 50) << "the search never finished";
+      std::vector<std::string> arguments = {
+          ALLGRASP_BINARY,   "solve",    systems[which],          "--threads", "2",
+          "--checkpoint",    checkpoint, "--checkpoint-interval", "0.02",      "--json",
+          path("trial.json")};
+      if (fs::exists(checkpoint)) arguments.insert(arguments.end(), {"--resume", checkpoint});
+      const bool kill_it = attempt < planned;
+      const pid_t pid = start(arguments);
+      if (kill_it) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+        kill(pid, SIGKILL);
+      }
+      const Outcome r = wait(pid);
+      if (r.status == 0) {
+        finished_before_the_kill += kill_it;
+        break;
+      }
+      ASSERT_TRUE(kill_it) << r.err;
+      ++kills;
+      if (fs::exists(checkpoint)) {
+        ASSERT_TRUE(json::accept(read_text(checkpoint))) << "torn";
+      }
+    }
+    expect_same_solutions(read_json("full" + std::to_string(which) + ".json"),
+                          read_json("trial.json"));
+    if (HasFailure()) return;
+  }
+  std::printf("kill-and-resume: %d trials, %d kills, %d searches finished before their kill\n",
+              trials, kills, finished_before_the_kill);
+  EXPECT_GE(kills, 1);
+}
+
+// A checkpoint folder that cannot be written is an error naming the file before the search
+// starts (not after it, which would lose its result), and a resumed checkpoint is left whole.
+TEST_F(Scale, UnwritableCheckpointIsRefusedBeforeTheSearch) {
+  const std::string system = platform_octant();
+  std::ofstream(path("plain-file")) << "not a folder\n";
+  for (const std::string& checkpoint :
+       {path("absent-folder/search.checkpoint"), path("plain-file/search.checkpoint")}) {
+    const auto begin = std::chrono::steady_clock::now();
+    const Outcome r = run({"solve", system, "--threads", "1", "--checkpoint", checkpoint, "--json",
+                           path("out.json")});
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(checkpoint), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cannot write the checkpoint"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("complete"), std::string::npos) << "searched first: " << r.err;
+    EXPECT_FALSE(fs::exists(path("out.json")));
+    std::printf("refused in %.2f s\n", seconds);
+  }
+  // Resuming a good checkpoint into an unwritable one: refused, the good one unchanged.
+  const std::string good = path("good.checkpoint");
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--max-boxes", "3", "--checkpoint", good,
+                 "--json", path("k.json")})
+                .status,
+            0);
+  const std::string before = read_text(good);
+  const Outcome r = run({"solve", kKin1, "--resume", good, "--checkpoint",
+                         path("absent-folder/next.checkpoint"), "--json", path("k2.json")});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(read_text(good), before);
+  ASSERT_EQ(run({"solve", kKin1, "--resume", good, "--json", path("k3.json")}).status, 0);
+  ASSERT_EQ(run({"solve", kKin1, "--json", path("k4.json")}).status, 0);
+  expect_same_solutions(read_json("k4.json"), read_json("k3.json"));
+}
+
+// A disk that fills during the search (here a file size limit, with SIGXFSZ ignored so that
+// write() fails with EFBIG as on a full disk): the run ends with an error naming the
+// checkpoint, the last checkpoint written stays whole, and resuming it ends with the answer.
+TEST_F(Scale, FullDiskKeepsTheLastCheckpoint) {
+  const std::string system = platform_octant();
+  ASSERT_EQ(run({"solve", system, "--threads", "1", "--json", path("full.json")}).status, 0);
+  const std::string checkpoint = path("search.checkpoint");
+  // 20 kB: the first checkpoints fit (1 to 13 kB here), those with more open boxes (up to 35 kB)
+  // do not.
+  const std::string command = "trap '' XFSZ; ulimit -f 20; exec '" + std::string(ALLGRASP_BINARY) +
+                              "' solve '" + system + "' --threads 1 --checkpoint '" + checkpoint +
+                              "' --checkpoint-interval 0.02 > /dev/null";
+  const Outcome r = wait(start({"timeout", "120", "bash", "-c", command}));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(checkpoint), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write the checkpoint"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::exists(checkpoint));
+  ASSERT_TRUE(json::accept(read_text(checkpoint)));
+  ASSERT_EQ(run({"solve", system, "--threads", "1", "--resume", checkpoint, "--json",
+                 path("resumed.json")})
+                .status,
+            0);
+  expect_same_solutions(read_json("full.json"), read_json("resumed.json"));
+}
+
+// Random damage to a checkpoint (a byte changed, or the file cut short) is refused with exit
+// status 2 and the file named; none is taken for a search.
+TEST_F(Scale, DamagedCheckpointsAreRefused) {
+  const std::string own = path("own.checkpoint");
+  ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--max-boxes", "6", "--checkpoint", own,
+                 "--json", path("k.json")})
+                .status,
+            0);
+  const std::string good = read_text(own);
+  ASSERT_GT(good.size(), 100u);
+  std::mt19937 rng(2028);
+  std::uniform_int_distribution<std::size_t> at(0, good.size() - 1);
+  std::uniform_int_distribution<int> byte(32, 126);
+  int refused = 0;
+  for (int k = 0; k < 24; ++k) {
+    std::string damaged = good;
+    if (k % 3 == 2) {
+      damaged.resize(at(rng));
+    } else {
+      const std::size_t i = at(rng);
+      char c = damaged[i];
+      while (c == damaged[i] || (damaged[i] == '\n' && c == ' ')) c = static_cast<char>(byte(rng));
+      damaged[i] = c;
+    }
+    // Changes outside the JSON value (trailing newline and space) cannot matter.
+    const std::size_t last = damaged.find_last_not_of(" \n");
+    if (damaged.substr(0, last + 1) == good.substr(0, good.find_last_not_of(" \n") + 1)) continue;
+    const std::string file = path("damaged.checkpoint");
+    std::ofstream(file, std::ios::binary) << damaged;
+    const Outcome r = run({"solve", kKin1, "--threads", "1", "--resume", file});
+    EXPECT_EQ(r.status, 2) << "damage " << k << " accepted";
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    refused += r.status == 2;
+  }
+  EXPECT_GE(refused, 20);
 }
 
 }  // namespace

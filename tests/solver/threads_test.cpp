@@ -75,6 +75,30 @@ TEST(Threads, StoppedSearchKeepsEveryOpenBox) {
   }
 }
 
+TEST(Threads, CheckpointsWhileWorkersRunResumeToTheSameSolutions) {
+  // Snapshots taken every 10 ms while three workers split and solve boxes (what --checkpoint
+  // writes; the ThreadSanitizer build runs this): each one resumes to the whole answer.
+  const LiftedSystem lifted = lift(to_normal_form(
+      read_minibex_file(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx")));
+  SolverOptions options;
+  options.threads = 3;
+  options.checkpoint_interval = 0.01;
+  std::vector<SearchState> states;
+  options.checkpoint = [&](const SearchState& state) { states.push_back(state); };
+  const SolveResult full = solve(lifted, options);
+  ASSERT_EQ(full.status, SolveStatus::kComplete);
+  ASSERT_GE(states.size(), 2u);  // the first, before any work, and the last
+  EXPECT_EQ(states.front().open_boxes.size(), 1u);
+  EXPECT_TRUE(states.back().open_boxes.empty());
+  SolverOptions again;
+  again.threads = 2;
+  for (const std::size_t k : {std::size_t{0}, states.size() / 2, states.size() - 1}) {
+    const SolveResult r = resume(lifted, states[k], again);
+    ASSERT_EQ(r.status, SolveStatus::kComplete);
+    EXPECT_EQ(r.solutions.size(), full.solutions.size()) << "from snapshot " << k;
+  }
+}
+
 TEST(ProcessMemory, AllocatorKeepsFreedMemoryOnGlibc) {
 #if defined(__GLIBC__)
   EXPECT_TRUE(keep_freed_memory_for_reuse());  // both settings within glibc's ranges

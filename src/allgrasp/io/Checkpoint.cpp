@@ -21,7 +21,8 @@ namespace allgrasp {
 namespace {
 
 constexpr const char* kFormat = "allgrasp-checkpoint";
-constexpr int kVersion = 1;
+// Version 2 adds "checksum"; version 1 files (without it) are still read.
+constexpr int kVersion = 2;
 
 // FNV-1a, 64 bits: a fingerprint, not a defence against forgery.
 std::uint64_t fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce484222325ull) {
@@ -30,6 +31,16 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t hash = 0xcbf29ce48422
     hash *= 0x100000001b3ull;
   }
   return hash;
+}
+
+// The checksum of a checkpoint: FNV-1a of the compact dump of every other member (keys sorted,
+// numbers printed to round trip, so the dump of the parsed file is the dump that was written).
+// A flipped digit in a bound leaves valid JSON; this catches it.
+std::string checksum_of(nlohmann::json json) {
+  json.erase("checksum");
+  char out[20];
+  std::snprintf(out, sizeof out, "%016" PRIx64, fnv1a(json.dump()));
+  return out;
 }
 
 std::string hex_double(double x) {
@@ -158,6 +169,7 @@ nlohmann::json checkpoint_json(const SearchState& state, const std::string& fing
                   {"peak_open_boxes", s.peak_open_boxes},
                   {"peak_memory_mb", s.peak_memory_mb},
                   {"wall_seconds", s.seconds}};
+  out["checksum"] = checksum_of(out);
   return out;
 }
 
@@ -168,8 +180,8 @@ SearchState checkpoint_from_json(const nlohmann::json& json, const std::string& 
   if (!format.is_string() || format.get<std::string>() != kFormat)
     r.fail("format", std::string("not an allgrasp checkpoint (expected \"") + kFormat + "\")");
   const auto& version = r.member(json, "version", "");
-  if (!version.is_number_integer() || version.get<int>() != kVersion)
-    r.fail("version", "expected " + std::to_string(kVersion));
+  if (!version.is_number_integer() || (version.get<int>() != kVersion && version.get<int>() != 1))
+    r.fail("version", "expected 1 or " + std::to_string(kVersion));
   const auto& print = r.member(json, "fingerprint", "");
   if (!print.is_string()) r.fail("fingerprint", "expected a string");
   if (print.get<std::string>() != fingerprint)
@@ -277,6 +289,23 @@ SearchState read_checkpoint(const std::string& path, const std::string& fingerpr
     json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, std::string("malformed checkpoint (not JSON): ") + e.what());
+  }
+  // Version 2 carries a checksum (version 1 none): a file changed since it was written, or
+  // damaged on disk, is refused before any of it is used.
+  // (What is not an allgrasp checkpoint at all is checkpoint_from_json's to say.)
+  const bool ours = json.is_object() && json.contains("format") && json["format"].is_string() &&
+                    json["format"].get<std::string>() == kFormat;
+  const bool version_1 = ours && json.contains("version") && json["version"].is_number_integer() &&
+                         json["version"].get<int>() == 1;
+  if (ours && !version_1) {
+    if (!json.contains("checksum") || !json["checksum"].is_string())
+      throw InputError(path, "field 'checksum': missing (a damaged checkpoint)");
+    if (json["checksum"].get<std::string>() != checksum_of(json))
+      throw InputError(path,
+                       "field 'checksum': does not match the content (the checkpoint is damaged "
+                       "or was changed since it was written)");
+  } else if (version_1 && json.contains("checksum")) {
+    throw InputError(path, "field 'version': 1 has no checksum (a damaged checkpoint)");
   }
   return checkpoint_from_json(json, fingerprint, box_size, path);
 }

@@ -15,10 +15,11 @@ namespace allgrasp {
 // solution width: a checkpoint only resumes the search it was written for.
 std::string search_fingerprint(const LiftedSystem& system, double sigma);
 
+// The checkpoint as JSON, with a "checksum" of its other members.
 nlohmann::json checkpoint_json(const SearchState& state, const std::string& fingerprint,
                                std::size_t box_size);
 // Throws InputError naming `file` (and the field) when the JSON is malformed, does not fit
-// box_size, or has another fingerprint.
+// box_size, or has another fingerprint. The checksum is read_checkpoint's to check.
 SearchState checkpoint_from_json(const nlohmann::json& json, const std::string& fingerprint,
                                  std::size_t box_size, const std::string& file);
 
@@ -26,6 +27,8 @@ SearchState checkpoint_from_json(const nlohmann::json& json, const std::string& 
 // then renamed over `path` (a reader sees the old file or the new one, never a part).
 void write_checkpoint(const std::string& path, const SearchState& state,
                       const std::string& fingerprint, std::size_t box_size);
+// Refuses (InputError naming `path`) a file that is not JSON or whose checksum does not match
+// its content (damaged, or edited), then reads it with checkpoint_from_json.
 SearchState read_checkpoint(const std::string& path, const std::string& fingerprint,
                             std::size_t box_size);
 

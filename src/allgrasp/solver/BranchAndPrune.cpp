@@ -687,6 +687,9 @@ namespace {
 
 // Runs a prepared search to its end, writing checkpoints on the way and at the end.
 SolveResult run_to_end(SharedSearch& shared, const SolverOptions& options) {
+  // A first checkpoint before any work: a folder it cannot be written to is an error at once,
+  // not after the search (whose result would then be lost with it).
+  if (options.checkpoint) options.checkpoint(shared.snapshot());
   shared.start();
   try {
     const double interval = options.checkpoint ? std::max(0.01, options.checkpoint_interval) : 1;

@@ -235,6 +235,8 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
   } else if (!initial.is_empty()) {
     search.add_open({std::move(initial)});
   }
+  // Before any work, while rank 0 holds every box: an unwritable checkpoint is an error at once.
+  if (options.checkpoint) options.checkpoint(search.snapshot());
   search.start();
   const auto start = std::chrono::steady_clock::now();
   const double past_seconds = resumed ? resumed->statistics.seconds : 0;

@@ -1,0 +1,7 @@
+// libFuzzer harness of the grasp file reader (docs/reliability.md; fuzz/run.sh runs it).
+#include "reader_targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  allgrasp::fuzz::grasp_yaml_input(data, size);
+  return 0;
+}

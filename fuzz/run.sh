@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Runs one libFuzzer harness (docs/reliability.md) for SECONDS, then minimises its corpus.
+#   fuzz/run.sh minibex|hand_yaml|grasp_yaml|checkpoint SECONDS [BUILD_DIR]
+# BUILD_DIR (default build-asan) is configured with clang, -DALLGRASP_FUZZ=ON and
+# -DALLGRASP_SANITIZE=address,undefined (scripts/sanitize.sh address does it). The corpus kept in
+# fuzz/corpus/HARNESS grows from the project's own files (bench/, examples/, fuzz/seeds/, and
+# checkpoints written at run time); crashes land in BUILD_DIR/fuzz-artifacts/HARNESS/ and are
+# made regression inputs in fuzz/regressions/HARNESS/ by hand, once understood.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+harness="${1:?usage: fuzz/run.sh HARNESS SECONDS [BUILD_DIR]}"
+seconds="${2:?usage: fuzz/run.sh HARNESS SECONDS [BUILD_DIR]}"
+build="${3:-build-asan}"
+fuzzer="$build/fuzz/${harness}_fuzzer"
+[ -x "$fuzzer" ] || { echo "run.sh: no $fuzzer (build the 'fuzzers' target)" >&2; exit 2; }
+corpus="fuzz/corpus/$harness"
+artifacts="$build/fuzz-artifacts/$harness/"
+mkdir -p "$corpus" "$artifacts"
+seeds=()
+case "$harness" in
+  minibex) seeds=(bench/systems bench/curves examples) ;;
+  hand_yaml | grasp_yaml) seeds=("fuzz/seeds/$harness") ;;
+  checkpoint)
+    # Checkpoints of the harness's system at several stages, written by the program itself
+    # (so they carry the current fingerprint and checksum).
+    dir="$build/fuzz-seeds/checkpoint"
+    mkdir -p "$dir"
+    for boxes in 1 2 4 8 0; do
+      "$build/allgrasp" solve examples/planar-2r-ik.mbx --max-boxes "$boxes" \
+        --checkpoint "$dir/after-$boxes.checkpoint" --json /dev/null 2>/dev/null
+    done
+    seeds=("$dir")
+    ;;
+  *) echo "run.sh: unknown harness '$harness'" >&2; exit 2 ;;
+esac
+log="$build/fuzz-$harness.log"
+"$fuzzer" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -max_len=16384 -timeout=20 \
+  -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" >"$log" 2>&1 || {
+  tail -n 60 "$log"
+  echo "run.sh: $harness found a crash: see $artifacts" >&2
+  exit 1
+}
+# Minimise: keep only inputs that add coverage.
+merged="$build/fuzz-merge-$harness"
+rm -rf "$merged" && mkdir -p "$merged"
+"$fuzzer" -merge=1 "$merged" "$corpus" >"$build/fuzz-merge-$harness.log" 2>&1
+rm -rf "$corpus" && mv "$merged" "$corpus"
+grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" "$log" | tail -n 3
+echo "$harness: $(ls "$corpus" | wc -l) inputs kept in $corpus"

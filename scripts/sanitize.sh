@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The sanitized runs of CI (docs/reliability.md): builds the project with clang and
+#   address: AddressSanitizer + UndefinedBehaviorSanitizer (build-asan; also the libFuzzer
+#            harnesses, which replay their corpora and every past crash in fuzz/),
+#   thread:  ThreadSanitizer (build-tsan),
+# then runs the parallel search with checkpoints under it, and (address) every fuzz input
+# kept in fuzz/ through its harness. Any report fails the run.
+#   scripts/sanitize.sh address|thread [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind="${1:?usage: scripts/sanitize.sh address|thread [BUILD_DIR]}"
+jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
+case "$kind" in
+  address)
+    dir="${2:-build-asan}"
+    flags=(-DALLGRASP_SANITIZE=address,undefined -DALLGRASP_FUZZ=ON)
+    targets=(allgrasp fuzzers)
+    ;;
+  thread)
+    dir="${2:-build-tsan}"
+    flags=(-DALLGRASP_SANITIZE=thread)
+    targets=(allgrasp)
+    ;;
+  *)
+    echo "sanitize: unknown kind '$kind' (address or thread)" >&2
+    exit 2
+    ;;
+esac
+# More test programs (test_system, test_solver, test_app, ...) and a ctest -R pattern to run
+# them, when there is time to build them: SANITIZE_TARGETS="test_system" SANITIZE_TESTS='^system\.'
+read -r -a extra <<<"${SANITIZE_TARGETS:-}"
+targets+=("${extra[@]}")
+start=$(date +%s)
+# -O1: the sanitizers' usual level (fast enough to run, quick to build); no ccache.
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
+  -DCMAKE_CXX_COMPILER=clang++-14 "${flags[@]}" >/dev/null
+cmake --build "$dir" -j "$jobs" --target "${targets[@]}" -- --no-print-directory
+built=$(date +%s)
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+work="$dir/sanitize-run"
+rm -rf "$work" && mkdir -p "$work"
+program="$dir/allgrasp"
+# The parallel search with checkpoints written every 10 ms while the workers run, then resumed
+# from a stopped search's checkpoint (the same answer is the release tests' business; here any
+# sanitizer report fails).
+for system in bench/systems/kin1-6r.mbx bench/systems/cyclohexane.mbx \
+  bench/systems/planar-3rpr-forward-kinematics.mbx examples/planar-2r-ik.mbx; do
+  name="$(basename "$system" .mbx)"
+  "$program" solve "$system" --threads 3 --checkpoint "$work/$name.checkpoint" \
+    --checkpoint-interval 0.01 --json "$work/$name.json" 2>>"$work/solve.log"
+  "$program" solve "$system" --threads 2 --max-boxes 5 --checkpoint "$work/$name-stopped.checkpoint" \
+    --json /dev/null 2>>"$work/solve.log"
+  "$program" solve "$system" --threads 3 --resume "$work/$name-stopped.checkpoint" \
+    --checkpoint "$work/$name-stopped.checkpoint" --checkpoint-interval 0.01 \
+    --json "$work/$name-resumed.json" 2>>"$work/solve.log"
+done
+if [ -n "${SANITIZE_TESTS:-}" ]; then
+  (cd "$dir" && ctest -j "$jobs" -R "$SANITIZE_TESTS" --output-on-failure)
+fi
+if [ "$kind" = address ]; then
+  # Every seed, corpus input and past crash once through its harness (a regression is a crash).
+  for harness in minibex hand_yaml grasp_yaml checkpoint; do
+    inputs=()
+    for folder in "fuzz/seeds/$harness" "fuzz/corpus/$harness" "fuzz/regressions/$harness"; do
+      [ -d "$folder" ] && inputs+=("$folder")
+    done
+    [ ${#inputs[@]} -eq 0 ] && continue
+    "$dir/fuzz/${harness}_fuzzer" -runs=0 -rss_limit_mb=4096 "${inputs[@]}" \
+      >"$work/fuzz-$harness.log" 2>&1 || { tail -n 40 "$work/fuzz-$harness.log"; exit 1; }
+  done
+fi
+echo "sanitize $kind: built in $((built - start)) s, tests in $(($(date +%s) - built)) s"
