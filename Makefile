@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test sanitize demo bench format clean
+.PHONY: all deps configure build test sanitize sanitize-thread demo bench format clean
 
 all: build
 
@@ -20,9 +20,12 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
 
-# ASan + UBSan and TSan builds (build-asan, build-tsan) and their tests (docs/reliability.md).
+# The ASan + UBSan build (build-asan) and its runs, as CI does after `make test`; the TSan one
+# (build-tsan) on its own (docs/reliability.md).
 sanitize: deps
 	@JOBS=$(JOBS) scripts/sanitize.sh address
+
+sanitize-thread: deps
 	@JOBS=$(JOBS) scripts/sanitize.sh thread
 
 demo: build

@@ -30,6 +30,10 @@ esac
 # them, when there is time to build them: SANITIZE_TARGETS="test_system" SANITIZE_TESTS='^system\.'
 read -r -a extra <<<"${SANITIZE_TARGETS:-}"
 targets+=("${extra[@]}")
+command -v clang++-14 >/dev/null || {
+  echo "sanitize: needs clang++-14 and its sanitizer runtimes (Debian clang-14 libclang-rt-14-dev)" >&2
+  exit 2
+}
 start=$(date +%s)
 # -O1: the sanitizers' usual level (fast enough to run, quick to build); no ccache.
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \

@@ -378,11 +378,18 @@ TEST_F(Scale, RandomKillsAndResumesLoseNothing) {
   const char* wanted = std::getenv("ALLGRASP_FAULT_TRIALS");
   const int trials = wanted ? std::max(1, std::atoi(wanted)) : 3;
   const std::vector<std::string> systems = {kKin1, kCyclohexane};
-  for (std::size_t k = 0; k < systems.size(); ++k)
+  // Kill moments up to the length of an uninterrupted run of the system here (start included).
+  std::vector<int> longest_ms;
+  for (std::size_t k = 0; k < systems.size(); ++k) {
+    const auto begin = std::chrono::steady_clock::now();
     ASSERT_EQ(run({"solve", systems[k], "--threads", "2", "--json",
                    path("full" + std::to_string(k) + ".json")})
                   .status,
               0);
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - begin);
+    longest_ms.push_back(std::max(20, static_cast<int>(ms.count())));
+  }
   std::mt19937 rng(28);
   int kills = 0, finished_before_the_kill = 0;
   for (int trial = 0; trial < trials; ++trial) {
@@ -390,8 +397,7 @@ TEST_F(Scale, RandomKillsAndResumesLoseNothing) {
     const std::size_t which = static_cast<std::size_t>(trial) % systems.size();
     const std::string checkpoint = path("trial.checkpoint");
     fs::remove(checkpoint);
-    // Kill moments up to about the length of a whole search here (0.3-1 s under load).
-    std::uniform_int_distribution<int> delay_ms(5, 700), kill_count(1, 4);
+    std::uniform_int_distribution<int> delay_ms(5, longest_ms[which]), kill_count(1, 4);
     const int planned = kill_count(rng);
     for (int attempt = 0;; ++attempt) {
       ASSERT_LT(attempt, 50) << "the search never finished";
