@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test demo bench format clean
+.PHONY: all deps configure build test sanitize sanitize-thread demo bench format clean
 
 all: build
 
@@ -19,6 +19,14 @@ build: configure
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
+
+# The ASan + UBSan build (build-asan) and its runs, as CI does after `make test`; the TSan one
+# (build-tsan) on its own (docs/reliability.md).
+sanitize: deps
+	@JOBS=$(JOBS) scripts/sanitize.sh address
+
+sanitize-thread: deps
+	@JOBS=$(JOBS) scripts/sanitize.sh thread
 
 demo: build
 	@scripts/demo.sh $(BUILD)
