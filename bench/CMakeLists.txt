@@ -13,5 +13,8 @@ target_compile_definitions(local_ik_baseline PRIVATE
 add_executable(solution_set_sample solution_set_sample.cpp)
 target_compile_options(solution_set_sample PRIVATE ${ALLGRASP_WARNINGS})
 target_link_libraries(solution_set_sample PRIVATE allgrasp_core)
+add_executable(minibex_to_phc minibex_to_phc.cpp)
+target_compile_options(minibex_to_phc PRIVATE ${ALLGRASP_WARNINGS})
+target_link_libraries(minibex_to_phc PRIVATE allgrasp_core)
 add_custom_target(benchmarks DEPENDS bench_systems bench_components local_ik_baseline
-                                     solution_set_sample)
+                                     solution_set_sample minibex_to_phc)

@@ -1,14 +1,17 @@
 // The benchmark systems of bench/systems: each returns its published number of real solutions,
-// each certified in one box, and two of them are checked against the mechanism itself rather
+// each certified in one box, and three of them are checked against the mechanism itself rather
 // than the equations as written (the planar platform against its univariate reduction, the
-// Stewart-Gough platform against its legs).
+// Stewart-Gough platform against its legs, the 6R arm by forward kinematics).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -159,6 +162,56 @@ void check_stewart_gough_platform(const Solved& s) {
   }
 }
 
+// Each solution of a 6R arm's inverse kinematics (the file's "// dh i" and "// target row r"
+// lines: cos and sin of each twist, a, d; the target pose) puts the arm's end at the target
+// by forward kinematics, and no two are the same posture.
+void check_6r_arm(const Solved& s, const std::string& name) {
+  std::ifstream in(systems_folder() / name);
+  std::vector<std::array<double, 4>> dh;
+  Eigen::Matrix4d target = Eigen::Matrix4d::Identity();
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string slashes, key, index;
+    words >> slashes >> key >> index;
+    if (slashes != "//") continue;
+    if (key == "dh") {
+      std::string skip;
+      for (int k = 0; k < 6; ++k) words >> skip;  // "(cos alpha, sin alpha, a, d):"
+      std::array<double, 4> p{};
+      for (double& x : p) words >> x;
+      dh.push_back(p);
+    } else if (key == "target") {
+      std::string r;
+      words >> r;  // "N:"
+      for (int c = 0; c < 4; ++c) words >> target(rows, c);
+      ++rows;
+    }
+  }
+  ASSERT_EQ(dh.size(), 6u);
+  ASSERT_EQ(rows, 3);
+  std::vector<Eigen::Matrix<double, 12, 1>> postures;
+  for (const auto& solution : s.result.solutions) {
+    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    Eigen::Matrix<double, 12, 1> posture;
+    for (int i = 0; i < 6; ++i) {
+      const std::string k = "[" + std::to_string(i) + "]";
+      const double c = value(s, solution, "c" + k), si = value(s, solution, "s" + k);
+      EXPECT_NEAR(c * c + si * si, 1, 1e-9);
+      const auto& [lambda, mu, a, d] = dh[static_cast<std::size_t>(i)];
+      Eigen::Matrix4d A;
+      A << c, -si * lambda, si * mu, a * c, si, c * lambda, -c * mu, a * si, 0, mu, lambda, d, 0, 0,
+          0, 1;
+      pose = pose * A;
+      posture(i) = c;
+      posture(6 + i) = si;
+    }
+    EXPECT_LT((pose - target).norm(), 1e-9) << "forward kinematics misses the target";
+    for (const auto& other : postures) EXPECT_GT((posture - other).norm(), 1e-6);
+    postures.push_back(posture);
+  }
+}
+
 class BenchSystem : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BenchSystem, ReturnsItsKnownCountEachCertified) {
@@ -176,6 +229,7 @@ TEST_P(BenchSystem, ReturnsItsKnownCountEachCertified) {
   // Checks against the mechanism rather than the equations as the file writes them.
   if (GetParam() == "planar-3rpr-forward-kinematics.mbx") check_planar_platform(s);
   if (GetParam() == "stewart-gough-dietmaier-40.mbx") check_stewart_gough_platform(s);
+  if (GetParam().rfind("6r-ik-", 0) == 0) check_6r_arm(s, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, BenchSystem, ::testing::ValuesIn(system_names()),

@@ -201,6 +201,13 @@ class SharedSearch {
     add_certificate(certificate);
   }
 
+  // Records a region proven to hold no solution (an over-determined system's, where the
+  // equations K left out exclude the one candidate): boxes inside it go as well.
+  void record_empty(const Box& region) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    regions_.push_back(region);
+  }
+
   // Progress for a display, at most four times a second (any worker may call it).
   void report_progress() {
     if (!options_.progress) return;
@@ -331,16 +338,25 @@ class SharedSearch {
   }
 
   // Keeps the certificate unless its solution is known already (caller holds the lock).
+  // Over-determined, each certificate proves only that its region holds at most one solution
+  // and where (two subsystems' roots need not coincide): a known certificate that absorbs a new
+  // one grows its enclosure over the new one's, unless the new enclosure lies in its region.
   void add_certificate(const KrawczykOperator::Certificate& certificate) {
     const Box& e = certificate.enclosure;
-    for (const auto& other : certificates_) {
-      if (other.region.contains(e) || certificate.region.contains(other.enclosure))
-        return;  // known
+    const bool grow = krawczyk_.overdetermined();
+    for (auto& other : certificates_) {
+      if (other.region.contains(e)) return;  // known
+      if (certificate.region.contains(other.enclosure)) {
+        if (grow) other.enclosure = hull(other.enclosure, e);
+        return;
+      }
       // Two tight enclosures of one root can each stick out of the other's region: a
       // region around both, proven to hold one solution, shows they are the same.
       if (e.intersects(other.enclosure) &&
-          krawczyk_.apply(inflated(hull(e, other.enclosure))).unique)
+          krawczyk_.apply(inflated(hull(e, other.enclosure))).unique) {
+        if (grow) other.enclosure = hull(other.enclosure, e);
         return;
+      }
     }
     certificates_.push_back(certificate);
   }
@@ -366,7 +382,9 @@ class SharedSearch {
   std::atomic<bool> abandon_ = false;
   double last_report_ = 0;
   std::vector<KrawczykOperator::Certificate> certificates_;  // one per solution
-  std::vector<Box> regions_;  // each holds exactly one solution, a recorded one
+  // Each holds exactly one solution, a recorded one (over-determined: at most one; if one, a
+  // recorded one).
+  std::vector<Box> regions_;
   std::vector<Box> uncertified_;
   SolverStatistics statistics_;
   std::vector<std::unique_ptr<SearchWorker>> workers_;
@@ -554,6 +572,10 @@ class SearchWorker {
             : krawczyk_.certify_around(form, *point);
     if (!certificate) return;
     const Box& e = certificate->enclosure;
+    // Over-determined: the region's only candidate is the subsystem's root, in e; an equation
+    // K left out that cannot vanish over e proves the region free of solutions.
+    if (krawczyk_.overdetermined() && !krawczyk_.may_vanish(e))
+      return shared_.record_empty(certificate->region);
     if (!domain_.contains(e)) return;
     for (const auto& c : system_.form.system.constraints())
       if (c.relation != Relation::kEqual && !c.allowed_values().contains(c.polynomial.evaluate(e)))

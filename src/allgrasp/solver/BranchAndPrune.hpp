@@ -137,7 +137,8 @@ struct SolverStatistics {
 struct SearchState {
   std::vector<Box> open_boxes;  // over all lifted variables: queued and in workers
   std::vector<KrawczykOperator::Certificate> certificates;  // one per certified solution
-  std::vector<Box> certified_regions;                       // each holds one recorded solution
+  // Each holds one recorded solution (over-determined: at most one, then a recorded one).
+  std::vector<Box> certified_regions;
   std::vector<Box> uncertified;  // solution boxes over the normal form, not yet merged
   SolverStatistics statistics;   // counts so far (seconds: the search's time so far)
 };
@@ -154,7 +155,9 @@ struct SolveResult {
   std::vector<SolutionBox> solutions;
   std::vector<Box> open_boxes;  // when stopped: the part of the search not done
   SolverStatistics statistics;
-  bool square = false;  // as many equations as variables (isolated solutions expected)
+  // At least as many equations as variables (isolated solutions expected; over-determined
+  // systems are certified through square subsystems, KrawczykOperator).
+  bool square = false;
 };
 
 // Checks that the system can be searched (constraints, bounded domains) and returns its

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace allgrasp {
 
@@ -21,18 +22,27 @@ KrawczykOperator::KrawczykOperator(const PolynomialSystem& system)
     : variables_(system.size()), original_count_(system.original_count()) {
   for (const auto& c : system.constraints())
     if (c.relation == Relation::kEqual) equations_.push_back(c.polynomial);
-  applies_ = equations_.size() == variables_ && variables_ > 0;
-  contracts_ = !equations_.empty() && equations_.size() <= variables_;
+  applies_ = equations_.size() >= variables_ && variables_ > 0;
+  contracts_ = !equations_.empty() && variables_ > 0;
   derivative_.resize(equations_.size());
   for (std::size_t i = 0; i < equations_.size(); ++i)
     for (int j : equations_[i].variables())
       derivative_[i].emplace_back(j, derivative(equations_[i], j));
 }
 
-std::vector<Interval> KrawczykOperator::evaluate(const Box& box) const {
-  std::vector<Interval> f(equations_.size());
-  for (std::size_t i = 0; i < equations_.size(); ++i) f[i] = equations_[i].evaluate(box);
+std::vector<Interval> KrawczykOperator::evaluate(const Box& box,
+                                                 const std::vector<int>& rows) const {
+  std::vector<Interval> f;
+  if (rows.empty())
+    for (const auto& e : equations_) f.push_back(e.evaluate(box));
+  else
+    for (int i : rows) f.push_back(equations_[static_cast<std::size_t>(i)].evaluate(box));
   return f;
+}
+
+bool KrawczykOperator::may_vanish(const Box& box) const {
+  return std::all_of(equations_.begin(), equations_.end(),
+                     [&](const Polynomial& e) { return e.evaluate(box).contains(0.0); });
 }
 
 KrawczykOperator::SparseJacobian KrawczykOperator::jacobian(const Box& box) const {
@@ -54,10 +64,11 @@ std::optional<Box> KrawczykOperator::system_variables(const Box& box) const {
 
 KrawczykOperator::Result KrawczykOperator::apply(const Box& box) const {
   const auto head = system_variables(box);
-  if (!head) return {box, false, {}};
+  if (!head) return {box, false, {}, {}};
   const Box& X = *head;
   const SparseJacobian J = jacobian(X);
-  Result result = apply_with(X, J, choose_parameters(X, J));
+  Result result = overdetermined() ? apply_with(X, J, {}, choose_equations(X, J))
+                                   : apply_with(X, J, choose_parameters(X, J));
   if (result.image.is_empty()) return result;
   Box image = box;
   for (std::size_t j = 0; j < variables_; ++j) image[j] = result.image[j];
@@ -85,11 +96,36 @@ std::vector<int> KrawczykOperator::choose_parameters(const Box& X, const SparseJ
   return parameters;
 }
 
-KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const SparseJacobian& J,
-                                                      std::vector<int> parameters) const {
+std::vector<int> KrawczykOperator::choose_equations(const Box& X, const SparseJacobian& J) const {
   const std::size_t m = equations_.size(), n = variables_;
-  Result result{X, false, std::move(parameters)};
-  if (result.parameters.size() != n - m) return result;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(m));
+  for (std::size_t i = 0; i < m; ++i) {
+    for (const auto& [j, d] : J[i]) {
+      const double w = X[j].width();
+      A(j, static_cast<long>(i)) = d.mid() * (w > 0 ? w : 1.0);
+    }
+    const double norm = A.col(static_cast<long>(i)).norm();
+    if (norm > 0 && std::isfinite(norm)) A.col(static_cast<long>(i)) /= norm;
+  }
+  if (!A.allFinite()) return {};
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  const auto& order = qr.colsPermutation().indices();
+  std::vector<int> rows(order.data(), order.data() + n);
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const SparseJacobian& J,
+                                                      std::vector<int> parameters,
+                                                      std::vector<int> rows) const {
+  if (rows.empty()) {
+    rows.resize(equations_.size());
+    std::iota(rows.begin(), rows.end(), 0);
+  }
+  const std::size_t m = rows.size(), n = variables_;
+  Result result{X, false, std::move(parameters), {}};
+  if (m > n || result.parameters.size() != n - m) return result;
+  if (m < equations_.size()) result.equations = rows;
   // position[j]: x_j's place among the dependent variables, -1 for a parameter.
   std::vector<int> position(n, 0), dependent;
   for (int j : result.parameters) position[static_cast<std::size_t>(j)] = -1;
@@ -102,10 +138,10 @@ KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const Sparse
   // with no identity): evaluating f over the parameters' intervals instead would lose the
   // cancellation in C f, which makes K several times the box on curves of a grasp.
   const std::vector<double> y = X.midpoint();
-  const auto fy = evaluate(point_box(y));
+  const auto fy = evaluate(point_box(y), rows);
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(m), static_cast<long>(m));
   for (std::size_t i = 0; i < m; ++i)
-    for (const auto& [j, d] : J[i])
+    for (const auto& [j, d] : J[static_cast<std::size_t>(rows[i])])
       if (position[static_cast<std::size_t>(j)] >= 0)
         M(static_cast<long>(i), position[static_cast<std::size_t>(j)]) = d.mid();
   // Any preconditioner C keeps K valid; partial pivoting finds a good one at a fraction of
@@ -139,7 +175,7 @@ KrawczykOperator::Result KrawczykOperator::apply_with(const Box& X, const Sparse
   const Eigen::MatrixXd Cabs = C.cwiseAbs();
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(ml, nl), R = Eigen::MatrixXd::Zero(ml, nl);
   for (std::size_t l = 0; l < m; ++l)
-    for (const auto& [j, jl] : J[l]) {
+    for (const auto& [j, jl] : J[static_cast<std::size_t>(rows[l])]) {
       if (jl.is_point() && jl.lo() == 0) continue;
       double c, r;
       centre_radius(jl, c, r);
@@ -214,21 +250,24 @@ std::optional<KrawczykOperator::Result> KrawczykOperator::certify_graph(const Bo
 std::optional<std::vector<double>> KrawczykOperator::newton(std::vector<double> x,
                                                             int iterations) const {
   if (!applies_) return std::nullopt;
-  const std::size_t n = variables_;
+  const std::size_t n = variables_, m = equations_.size();
   x.resize(n);
   double last_step = std::numeric_limits<double>::infinity();
   for (int it = 0; it < iterations; ++it) {
     const Box p = point_box(x);
-    const auto f = evaluate(p);
+    const auto f = evaluate(p, {});
     const SparseJacobian J = jacobian(p);
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
-    Eigen::VectorXd r(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      r(i) = f[i].mid();
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(static_cast<long>(m), static_cast<long>(n));
+    Eigen::VectorXd r(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      r(static_cast<long>(i)) = f[i].mid();
       for (const auto& [j, d] : J[i]) M(static_cast<long>(i), j) = d.mid();
     }
     if (!r.allFinite() || !M.allFinite()) return std::nullopt;
-    const Eigen::VectorXd step = M.partialPivLu().solve(r);
+    // Over-determined: the least-squares step (Gauss-Newton), which at a consistent regular root
+    // converges as fast as Newton's.
+    const Eigen::VectorXd step = m == n ? Eigen::VectorXd(M.partialPivLu().solve(r))
+                                        : Eigen::VectorXd(M.colPivHouseholderQr().solve(r));
     if (!step.allFinite()) return std::nullopt;
     for (std::size_t j = 0; j < n; ++j) x[j] -= step(j);
     const double size = step.lpNorm<Eigen::Infinity>();

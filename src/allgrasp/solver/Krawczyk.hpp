@@ -10,6 +10,12 @@
 // one x in Y solves the equations (Y's mean value form for each fixed q): the solutions in X
 // form the graph of a function of the parameters (the parametric Krawczyk test; Neumaier,
 // "Interval methods for systems of equations", 1990, section 5.1).
+// With more equations than variables K acts on a square subsystem S, chosen at the box's
+// midpoint by a column-pivoted QR of the transposed Jacobian (its most independent rows): every
+// solution of the whole system is one of S, so K_S(X) still holds every solution in X, and
+// K_S(X) in the interior of X proves that X holds exactly one solution of S, the only point of X
+// that can solve the whole system (docs/certification.md says what that does and does not
+// prove).
 #pragma once
 
 #include <optional>
@@ -23,20 +29,25 @@ namespace allgrasp {
 class KrawczykOperator {
  public:
   // Uses the equations of `system` (inequalities are checked by the caller). The operator
-  // applies when there are as many equations as variables.
+  // applies (proves isolated solutions unique) when there are at least as many equations as
+  // variables.
   explicit KrawczykOperator(const PolynomialSystem& system);
 
   bool applies() const { return applies_; }
-  // At least one equation and no more than variables: apply() contracts.
+  // More equations than variables: K acts on a square subsystem chosen box by box.
+  bool overdetermined() const { return equations_.size() > variables_; }
+  // At least one equation: apply() contracts.
   bool contracts() const { return contracts_; }
   std::size_t size() const { return variables_; }
 
   struct Result {
     Box image;  // X with its dependent variables intersected with K(X); empty: no solution
     // K(X) in the interior of X (of Y): exactly one solution in X (one for each parameter
-    // value in P).
+    // value in P). Over-determined: exactly one solution of the subsystem `equations` in X, and
+    // no other point of X can solve the whole system.
     bool unique = false;
     std::vector<int> parameters;  // none for a square system
+    std::vector<int> equations;   // over-determined: the square subsystem's (sorted); else none
   };
   // `box` over the system's variables. An under-determined system's parameters are those whose
   // columns of the midpoint Jacobian, scaled by the variables' widths, a column-pivoted QR
@@ -51,13 +62,17 @@ class KrawczykOperator {
   // K; otherwise nothing.
   std::optional<Result> certify_graph(const Box& box) const;
 
-  // Newton's method in floating point from `start`; the approximate solution, if it
-  // converged (residual small and steps shrinking).
+  // Newton's method in floating point from `start` (Gauss-Newton, least-squares steps, with
+  // more equations than variables); the approximate solution, if it converged (steps
+  // shrinking).
   std::optional<std::vector<double>> newton(std::vector<double> start, int iterations = 20) const;
 
+  // Square: region holds exactly one solution of the equations, and enclosure (inside region)
+  // holds it. Over-determined: region holds exactly one solution of a square subsystem, every
+  // solution of the whole system in region lies in enclosure, and there is at most one.
   struct Certificate {
-    Box region;     // holds exactly one solution of the equations
-    Box enclosure;  // a tight box around that solution, inside region
+    Box region;
+    Box enclosure;
   };
   // Certification by epsilon-inflation around an approximate solution (Rump 1983).
   std::optional<Certificate> certify_near(const std::vector<double>& point) const;
@@ -74,6 +89,11 @@ class KrawczykOperator {
   // Novoa 1990, as in IBEX). -1 when no equation depends on a variable of nonzero width.
   int largest_smear(const Box& box, std::size_t count) const;
 
+  // Every equation's enclosure over `box` holds 0: evaluation does not rule out a solution in
+  // it. Over-determined systems: false over a certificate's enclosure proves that its region
+  // holds no solution of the whole system.
+  bool may_vanish(const Box& box) const;
+
  private:
   // The box's first size() variables, when K can act on them (contracts(), none empty or
   // unbounded).
@@ -82,9 +102,16 @@ class KrawczykOperator {
   Box tighten(Box enclosure) const;
   // K over X (the system's variables only) with the given parameters (sorted; none: square).
   using SparseJacobian = std::vector<std::vector<std::pair<int, Interval>>>;
-  Result apply_with(const Box& X, const SparseJacobian& J, std::vector<int> parameters) const;
+  // K over X with the given parameters (sorted; none: square) on the given equations (sorted;
+  // none: all).
+  Result apply_with(const Box& X, const SparseJacobian& J, std::vector<int> parameters,
+                    std::vector<int> rows = {}) const;
   std::vector<int> choose_parameters(const Box& X, const SparseJacobian& J) const;
-  std::vector<Interval> evaluate(const Box& box) const;
+  // Over-determined: as many equations as variables whose midpoint Jacobian rows, each scaled to
+  // unit length over the box's widths, a column-pivoted QR of the transpose takes first (the
+  // best-conditioned square subsystem it finds greedily).
+  std::vector<int> choose_equations(const Box& X, const SparseJacobian& J) const;
+  std::vector<Interval> evaluate(const Box& box, const std::vector<int>& rows) const;
   // Row i: (variable, enclosure of d f_i / d x_variable over the box) for its variables.
   SparseJacobian jacobian(const Box& box) const;
 
