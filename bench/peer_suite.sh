@@ -14,7 +14,9 @@
 # run). PHCpack's phc is Debian's phcpack, installed here with apt-get when missing (not by
 # make test); its complex solutions are filtered by build/bench/minibex_to_phc to the real
 # ones in the file's domain that satisfy every constraint. PHCpack proves nothing, so its
-# certified column is "-". A run stopped by the time limit shows its time with ">".
+# certified column is "-". The time limit is on CPU seconds: a run that used more (allgrasp and
+# phc are also cut off after eight times the limit on the clock, ibexsolve by its own
+# --timeout) counts as stopped and shows its time with ">".
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$here/build"
@@ -93,19 +95,24 @@ trap 'rm -rf "$work"' EXIT
 
 # Each run appends "solver file count certified status seconds" to $work/runs.
 cpu_seconds() { awk '{printf "%.3f", $1 + $2}' "$1"; }
+# "stopped" when the run used more CPU seconds than the limit, else the given status.
+within_limit() { awk -v t="$1" -v l="$limit" -v s="$2" 'BEGIN { print (t > l ? "stopped" : s) }'; }
+wall_limit=$(awk -v l="$limit" 'BEGIN { print 8 * l }')
 
 run_allgrasp() {
   local f="$1"
   /usr/bin/time -f "%U %S" -o "$work/time" "$allgrasp" solve "$f" --threads 1 \
-    --time-limit "$limit" --json "$work/out.json" > /dev/null 2> "$work/err" || true
+    --time-limit "$wall_limit" --json "$work/out.json" > /dev/null 2> "$work/err" || true
   if [ ! -s "$work/out.json" ]; then
     echo "allgrasp $f ? ? failed $(cpu_seconds "$work/time")" >> "$work/runs"; return
   fi
-  "$python" - "$work/out.json" "$f" "$(cpu_seconds "$work/time")" >> "$work/runs" <<'PY'
+  local t; t="$(cpu_seconds "$work/time")"
+  "$python" - "$work/out.json" "$f" "$t" "$limit" >> "$work/runs" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 s = r["solutions"]
-print("allgrasp", sys.argv[2], len(s), sum(1 for x in s if x.get("certified")), r["status"], sys.argv[3])
+status = "stopped" if float(sys.argv[3]) > float(sys.argv[4]) else r["status"]
+print("allgrasp", sys.argv[2], len(s), sum(1 for x in s if x.get("certified")), status, sys.argv[3])
 PY
   rm -f "$work/out.json"
 }
@@ -134,13 +141,15 @@ run_phc() {
   fi
   rm -f "$work/out.phc"
   local status=complete
-  ( cd "$work" && /usr/bin/time -f "%U %S" -o "$work/time" timeout "$limit" phc -b in.phc out.phc \
+  ( cd "$work" && /usr/bin/time -f "%U %S" -o "$work/time" timeout "$wall_limit" phc -b in.phc out.phc \
       > /dev/null 2>&1 ) || status=stopped
+  local t; t="$(cpu_seconds "$work/time" 2> /dev/null || echo 0)"
+  status="$(within_limit "$t" "$status")"
   local count="?"
   if [ "$status" = complete ] && [ -s "$work/out.phc" ]; then
     count=$("$converter" "$f" --count "$work/out.phc" 2> /dev/null | awk '{print $2}') || count="?"
   fi
-  echo "phc $f ${count:-?} - $status $(cpu_seconds "$work/time" 2> /dev/null || echo 0)" >> "$work/runs"
+  echo "phc $f ${count:-?} - $status $t" >> "$work/runs"
 }
 
 solvers=(allgrasp ibex phc)
