@@ -14,9 +14,9 @@
 # run). PHCpack's phc is Debian's phcpack, installed here with apt-get when missing (not by
 # make test); its complex solutions are filtered by build/bench/minibex_to_phc to the real
 # ones in the file's domain that satisfy every constraint. PHCpack proves nothing, so its
-# certified column is "-". The time limit is on CPU seconds: a run that used more (allgrasp and
-# phc are also cut off after eight times the limit on the clock, ibexsolve by its own
-# --timeout) counts as stopped and shows its time with ">".
+# certified column is "-". The time limit is on CPU seconds: a run that used more counts as
+# stopped and shows its time with ">" (each solver is also cut off after eight times the limit
+# on the clock, which a loaded machine needs).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$here/build"
@@ -120,7 +120,7 @@ PY
 run_ibex() {
   local f="$1"
   if [ -z "$ibex" ]; then echo "ibex $f - - absent 0" >> "$work/runs"; return; fi
-  /usr/bin/time -f "%U %S" -o "$work/time" "$ibex" "$f" -o "$work/out.cov" --timeout="$limit" \
+  /usr/bin/time -f "%U %S" -o "$work/time" "$ibex" "$f" -o "$work/out.cov" --timeout="$wall_limit" \
     > "$work/ibex.txt" 2>&1 || true
   local sol unk bnd status
   sol=$(sed -n 's/.*number of solution boxes:[^0-9]*\([0-9]*\).*/\1/p' "$work/ibex.txt" | head -1)
@@ -128,8 +128,11 @@ run_ibex() {
   bnd=$(sed -n 's/.*number of boundary boxes:[^0-9]*\([0-9]*\).*/\1/p' "$work/ibex.txt" | head -1)
   status=stopped
   grep -q "solving successful" "$work/ibex.txt" && status=complete
-  [ -n "$sol" ] || { sol="?"; status=failed; }
-  echo "ibex $f $(( ${sol:-0} + ${unk:-0} + ${bnd:-0} )) $sol $status $(cpu_seconds "$work/time")" >> "$work/runs"
+  # ibexsolve prints "--" for none.
+  grep -q "number of solution boxes" "$work/ibex.txt" || status=failed
+  local t; t="$(cpu_seconds "$work/time")"
+  status="$(within_limit "$t" "$status")"
+  echo "ibex $f $(( ${sol:-0} + ${unk:-0} + ${bnd:-0} )) ${sol:-0} $status $t" >> "$work/runs"
   rm -f "$work/out.cov"
 }
 
