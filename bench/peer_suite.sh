@@ -94,7 +94,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 # Each run appends "solver file count certified status seconds" to $work/runs.
-cpu_seconds() { awk '{printf "%.3f", $1 + $2}' "$1"; }
+# GNU time's last line ("U S"; a line before it says when the command was killed).
+cpu_seconds() { tail -1 "$1" | awk '{printf "%.3f", $1 + $2}'; }
 # "stopped" when the run used more CPU seconds than the limit, else the given status.
 within_limit() { awk -v t="$1" -v l="$limit" -v s="$2" 'BEGIN { print (t > l ? "stopped" : s) }'; }
 wall_limit=$(awk -v l="$limit" 'BEGIN { print 8 * l }')
