@@ -187,7 +187,7 @@ TEST_F(Scale, MpiStoppedGraspKeepsThePlantedConfiguration) {
   const auto plant_json = json::parse(read_text(kMa1 + "/grasp-points.plant.json"));
   HandConfiguration plant;
   for (const auto& contact : g.contacts) {
-    std::array<double, 4> phi{};
+    std::vector<double> phi(4);
     for (int i = 0; i < 4; ++i)
       phi[i] = plant_json["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
     plant.joints.push_back(phi);

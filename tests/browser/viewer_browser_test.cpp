@@ -219,20 +219,21 @@ TEST_F(ViewerBrowser, PageKinematicsAgreeWithTheLibrary) {
   const json& point = path[index];
   double expected = 0;
   for (const auto& f : result["hand"]["fingers"]) {
-    allgrasp::FingerModel m;
     auto vec = [](const json& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
-    m.base = vec(f["base"]);
-    m.abduction_axis = vec(f["abduction_axis"]);
-    m.zero_flexion_axis = vec(f["zero_flexion_axis"]);
-    m.proximal = f["phalanges"][0];
-    m.middle = f["phalanges"][1];
-    m.tip = vec(f["tip"]);
-    m.tip_normal = vec(f["tip_normal"]);
-    std::array<double, 4> phi{};
+    const json& p = f["paper"];
+    allgrasp::PaperFinger m;
+    m.base = vec(p["base"]);
+    m.abduction_axis = vec(p["abduction_axis"]);
+    m.zero_flexion_axis = vec(p["zero_flexion_axis"]);
+    m.proximal = p["phalanges"][0];
+    m.middle = p["phalanges"][1];
+    m.tip = vec(p["tip"]);
+    m.tip_normal = vec(p["tip_normal"]);
+    std::vector<double> phi(4);
     const std::string name = f["name"];
     for (int q = 0; q < 4; ++q) phi[q] = point["joints"][name][q].get<double>() * M_PI / 180;
     const Eigen::Vector3d tip =
-        allgrasp::fingertip_contact(m, allgrasp::finger_frames(m, phi)).point;
+        allgrasp::finger_contact(allgrasp::paper_finger_model(name, m), phi).point;
     Eigen::Matrix4d T;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) T(r, c) = point["object_pose"][r][c];

@@ -62,7 +62,7 @@ TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
   for (int trial = 0; trial < 40; ++trial) {
     const int fingers = 2 + trial % 3;
     std::vector<Coupling> couplings;
-    if (trial % 2 == 0) couplings = {{"ring", 3, 4}, {"middle", 3, 4}};
+    if (trial % 2 == 0) couplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
     const Problem problem = planted_problem(rng, fingers, couplings);
     ASSERT_TRUE(holds(problem.lifted.initial_box(), problem.point)) << "trial " << trial;
     FingerInverseKinematics contractor(problem.planted.hand, problem.planted.grasp,
@@ -87,7 +87,7 @@ TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
 
 TEST(FingerInverseKinematics, NarrowPoseGivesTheJoints) {
   Rng rng(99);
-  const Problem problem = planted_problem(rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
+  const Problem problem = planted_problem(rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
   FingerInverseKinematics contractor(problem.planted.hand, problem.planted.grasp,
                                      problem.formulation);
   Box box = pose_box(problem, rng, 1e-9);

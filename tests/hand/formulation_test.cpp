@@ -64,7 +64,7 @@ TEST(Formulation, CouplingsReduceTheDimensionAndHoldAtCoupledConfigurations) {
   for (int trial = 0; trial < 50; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
     PlantedGrasp p = plant(hand, rng, 4);
-    p.grasp.couplings = {{"ring", 3, 4}, {"middle", 3, 4}};
+    p.grasp.couplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     EXPECT_EQ(f.expected_dimension, 0);
     // Coupled joints share their variables, which makes the system square.

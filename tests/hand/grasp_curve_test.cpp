@@ -123,7 +123,7 @@ TEST(PlantedCurve, FourFingersOneCouplingGiveACurveThroughThePlant) {
   for (unsigned seed : {1u, 2u, 3u}) {
     std::mt19937_64 rng(seed);
     const HandModel hand = random_ma1_like_hand(rng);
-    expect_curve_through_plant(plant_grasp(hand, rng, 4, {{"ring", 3, 4}}), seed);
+    expect_curve_through_plant(plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4)}), seed);
   }
 }
 

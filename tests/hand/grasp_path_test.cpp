@@ -159,8 +159,8 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
     ASSERT_EQ(ranges.size(), 4u);
     for (int q = 0; q < 4; ++q) {
       const double lo = ranges[q][0].get<double>(), hi = ranges[q][1].get<double>();
-      EXPECT_GE(lo, m.limits[q].lo() / degree - 1e-6) << m.name << " joint " << q + 1;
-      EXPECT_LE(hi, m.limits[q].hi() / degree + 1e-6) << m.name << " joint " << q + 1;
+      EXPECT_GE(lo, m.joints[q].limits.lo() / degree - 1e-6) << m.name << " joint " << q + 1;
+      EXPECT_LE(hi, m.joints[q].limits.hi() / degree + 1e-6) << m.name << " joint " << q + 1;
       EXPECT_LT(lo, hi) << m.name << " joint " << q + 1 << ": a curve moves every joint here";
       for (const auto& point : points) {
         const double phi = point.at("joints").at(m.name)[q].get<double>();
@@ -170,8 +170,8 @@ TEST(GraspPath, CurveThroughThePlantIsOneComponentOfRealGrasps) {
         const double step = sigma / 5 / degree;
         EXPECT_TRUE(phi >= lo - step && phi <= hi + step)
             << m.name << " joint " << q + 1 << " " << phi << " [" << lo << ", " << hi << "]";
-        EXPECT_TRUE(phi >= m.limits[q].lo() / degree - 1e-6 &&
-                    phi <= m.limits[q].hi() / degree + 1e-6)
+        EXPECT_TRUE(phi >= m.joints[q].limits.lo() / degree - 1e-6 &&
+                    phi <= m.joints[q].limits.hi() / degree + 1e-6)
             << m.name << " joint " << q + 1 << " " << phi;
       }
       const double planted = plant.joints[i][q] / degree;

@@ -32,10 +32,13 @@ Surface surface_with_range(double lo, double hi) {
   Rng rng(7);
   Surface s;
   s.hand = random_ma1_like_hand(rng);
-  for (std::size_t j = 0; j < s.hand.fingers.size(); ++j)
-    s.hand.fingers[j].limits = {degrees(-15, 15), j == 3 ? degrees(90, 270) : degrees(-90, 0),
-                                degrees(0, 90), degrees(0, 90)};
-  s.hand.fingers[0].limits[1] = degrees(lo, hi);
+  for (std::size_t j = 0; j < s.hand.fingers.size(); ++j) {
+    PaperFinger paper = *s.hand.fingers[j].paper;
+    paper.limits = {degrees(-15, 15), j == 3 ? degrees(90, 270) : degrees(-90, 0), degrees(0, 90),
+                    degrees(0, 90)};
+    if (j == 0) paper.limits[1] = degrees(lo, hi);
+    s.hand.fingers[j] = paper_finger_model(s.hand.fingers[j].name, paper);
+  }
   const PlantedGrasp p = plant_grasp(s.hand, rng, 4, {});
   s.grasp = p.grasp;
   s.formulation = formulate_grasp(s.hand, s.grasp);
@@ -54,8 +57,8 @@ TEST(GraspSearchOptions, SurfacesListEveryJointForTheLpsToLeaveOut) {
       const AngleVariable& a = o.relaxation_angles[k];
       EXPECT_EQ(a.cosine, v.cosine[i]);
       EXPECT_EQ(a.sine, v.sine[i]);
-      EXPECT_EQ(a.domain.lo(), s.hand.fingers[v.finger].limits[i].lo());
-      EXPECT_EQ(a.domain.hi(), s.hand.fingers[v.finger].limits[i].hi());
+      EXPECT_EQ(a.domain.lo(), s.hand.fingers[v.finger].joints[i].limits.lo());
+      EXPECT_EQ(a.domain.hi(), s.hand.fingers[v.finger].joints[i].limits.hi());
       // Joint variables only, never the pose (the formulation's first nine).
       EXPECT_GE(a.cosine, 9);
       EXPECT_GE(a.sine, 9);
@@ -102,7 +105,7 @@ TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
   Rng rng(3);
   const HandModel hand = random_ma1_like_hand(rng);
   const PlantedGrasp p =
-      plant_grasp(hand, rng, 4, {{hand.fingers[0].name, 3, 4}, {hand.fingers[1].name, 3, 4}});
+      plant_grasp(hand, rng, 4, {paper_coupling(hand.fingers[0].name, 3, 4), paper_coupling(hand.fingers[1].name, 3, 4)});
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 0);
   const SolverOptions o = grasp_search_options(hand, p.grasp, f, {});
@@ -115,7 +118,7 @@ TEST(GraspSearchOptions, OnlyCurvesLeaveOutTheLpsOfNarrowVariables) {
   // A tenth of sigma on curves (one coupling of four fingers); surfaces keep every LP.
   Rng rng(3);
   const HandModel hand = random_ma1_like_hand(rng);
-  const PlantedGrasp p = plant_grasp(hand, rng, 4, {{hand.fingers[0].name, 3, 4}});
+  const PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling(hand.fingers[0].name, 3, 4)});
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 1);
   SolverOptions given;

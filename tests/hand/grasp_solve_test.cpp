@@ -16,6 +16,15 @@
 namespace allgrasp {
 namespace {
 
+// The same limits on the three flexion joints of every (paper) finger.
+void set_flexion_limits(HandModel& hand, const Interval& limits) {
+  for (auto& finger : hand.fingers) {
+    PaperFinger paper = *finger.paper;
+    paper.limits[1] = paper.limits[2] = paper.limits[3] = limits;
+    finger = paper_finger_model(finger.name, paper);
+  }
+}
+
 using test::Rng;
 
 struct Outcome {
@@ -64,7 +73,7 @@ TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
   Rng rng(2024);
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
-    const PlantedGrasp p = plant_grasp(hand, rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
+    const PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -74,7 +83,7 @@ TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
     const PlantedGrasp p =
-        plant_grasp(hand, rng, 3, {{"ring", 3, 4}, {"middle", 3, 4}, {"index", 3, 4}});
+        plant_grasp(hand, rng, 3, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4), paper_coupling("index", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -84,10 +93,9 @@ TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
   for (int trial = 0; trial < 3; ++trial) {
     HandModel hand = random_ma1_like_hand(rng);
     // phi_2 = phi_3 = phi_4 needs ranges that overlap.
-    for (auto& finger : hand.fingers)
-      finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
+    set_flexion_limits(hand, Interval(0.0, 1.2));
     const PlantedGrasp p = plant_grasp(
-        hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+        hand, rng, 2, {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4), paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -98,7 +106,7 @@ TEST(GraspSolve, UnreachableGraspIsCompleteAndEmpty) {
   Rng rng(80);
   for (int trial = 0; trial < 2; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
-    PlantedGrasp p = plant_grasp(hand, rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
+    PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
     for (auto& c : p.grasp.contacts) c.point *= 4.0;
     const Outcome o = solve_grasp(hand, p);
     EXPECT_EQ(o.result.status, SolveStatus::kComplete) << "trial " << trial;
@@ -113,10 +121,9 @@ TEST(GraspSolve, UnreachableGraspIsCompleteAndEmpty) {
 TEST(GraspSolve, ObjectParallelToThePalmAndZeroAbductionAreCertified) {
   Rng rng(79);
   HandModel hand = random_ma1_like_hand(rng);
-  for (auto& finger : hand.fingers)
-    finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
+  set_flexion_limits(hand, Interval(0.0, 1.2));
   PlantedGrasp p = plant_grasp(
-      hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+      hand, rng, 2, {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4), paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
   p.configuration.object_pose.topLeftCorner<3, 3>().setIdentity();
   p.configuration.joints[0][0] = 0.0;
   const auto couplings = p.grasp.couplings;

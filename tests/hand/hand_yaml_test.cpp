@@ -114,16 +114,16 @@ TEST(HandYaml, RealMa1Hand) {
   EXPECT_EQ(hand.fingers[2].name, "index");
   EXPECT_EQ(hand.fingers[3].name, "thumb");
   const FingerModel& ring = hand.fingers[0];
-  EXPECT_NEAR(ring.base.x(), 0.0095, 1e-15);
-  EXPECT_NEAR(ring.base.y(), -0.067, 1e-15);
-  EXPECT_NEAR(ring.base.z(), 0.19755, 1e-15);
-  EXPECT_NEAR(ring.proximal, 0.07666, 1e-15);
-  EXPECT_NEAR(ring.middle, 0.056, 1e-15);
+  EXPECT_NEAR(ring.paper->base.x(), 0.0095, 1e-15);
+  EXPECT_NEAR(ring.paper->base.y(), -0.067, 1e-15);
+  EXPECT_NEAR(ring.paper->base.z(), 0.19755, 1e-15);
+  EXPECT_NEAR(ring.paper->proximal, 0.07666, 1e-15);
+  EXPECT_NEAR(ring.paper->middle, 0.056, 1e-15);
   const FingerModel& thumb = hand.fingers[3];
-  EXPECT_NEAR(thumb.limits[1].lo(), M_PI / 2, 1e-12);
-  EXPECT_NEAR(thumb.limits[1].hi(), 3 * M_PI / 2, 1e-12);
-  EXPECT_NEAR(thumb.limits[0].lo(), -M_PI / 12, 1e-12);
-  EXPECT_EQ(thumb.abduction_axis, Eigen::Vector3d(-1, 0, 0));
+  EXPECT_NEAR(thumb.paper->limits[1].lo(), M_PI / 2, 1e-12);
+  EXPECT_NEAR(thumb.paper->limits[1].hi(), 3 * M_PI / 2, 1e-12);
+  EXPECT_NEAR(thumb.paper->limits[0].lo(), -M_PI / 12, 1e-12);
+  EXPECT_EQ(thumb.paper->abduction_axis, Eigen::Vector3d(-1, 0, 0));
   EXPECT_TRUE(hand.couplings.empty());
 }
 
@@ -134,11 +134,11 @@ TEST(HandYaml, RealMa1Grasps) {
   ASSERT_EQ(points.contacts.size(), 4u);
   ASSERT_EQ(points.couplings.size(), 2u);
   EXPECT_EQ(points.couplings[0].finger, "ring");
-  EXPECT_EQ(points.couplings[0].first, 3);
-  EXPECT_EQ(points.couplings[0].second, 4);
+  EXPECT_EQ(points.couplings[0].first_joint, 3);
+  EXPECT_EQ(points.couplings[0].second_joint, 4);
   EXPECT_EQ(points.couplings[1].finger, "middle");
-  EXPECT_EQ(points.couplings[1].first, 3);
-  EXPECT_EQ(points.couplings[1].second, 4);
+  EXPECT_EQ(points.couplings[1].first_joint, 3);
+  EXPECT_EQ(points.couplings[1].second_joint, 4);
   EXPECT_TRUE(fs::equivalent(points.hand, ma1_dir() / "hand.yaml")) << points.hand;
   EXPECT_NEAR(points.contacts[0].point.x(), 0.020610674095762587, 1e-15);
   EXPECT_NEAR(points.contacts[0].normal.norm(), 1, 1e-15);
@@ -156,11 +156,11 @@ TEST(HandYaml, ValidTextInMetresAndRadians) {
   const HandModel hand = parse_hand_yaml(kHand, "myhand.yaml");
   ASSERT_EQ(hand.fingers.size(), 2u);
   EXPECT_EQ(hand.file, "myhand.yaml");
-  EXPECT_NEAR(hand.fingers[0].base.z(), 0.03, 1e-17);
+  EXPECT_NEAR(hand.fingers[0].paper->base.z(), 0.03, 1e-17);
   EXPECT_NEAR(hand.fingers[0].tip.y(), 0.02, 1e-17);
-  EXPECT_NEAR(hand.fingers[1].limits[1].hi(), 3 * M_PI / 2, 1e-12);
+  EXPECT_NEAR(hand.fingers[1].paper->limits[1].hi(), 3 * M_PI / 2, 1e-12);
   ASSERT_EQ(hand.couplings.size(), 1u);
-  EXPECT_EQ(hand.couplings[0].finger, "index");
+  EXPECT_EQ(hand.couplings[0].first, "index_phi3");
 
   // Default units: metres and radians, values kept as written; name defaults to the stem.
   std::string si = replace(kHand, "units: {length: mm, angle: deg}\n", "");
@@ -172,8 +172,8 @@ TEST(HandYaml, ValidTextInMetresAndRadians) {
   const HandModel h2 = parse_hand_yaml(si, "dir/other.yaml");
   EXPECT_EQ(h2.name, "other");
   EXPECT_EQ(h2.units.length, "m");
-  EXPECT_EQ(h2.fingers[0].base.z(), 30.0);
-  EXPECT_EQ(h2.fingers[1].limits[1].hi(), 4.0);
+  EXPECT_EQ(h2.fingers[0].paper->base.z(), 30.0);
+  EXPECT_EQ(h2.fingers[1].paper->limits[1].hi(), 4.0);
 }
 
 TEST(HandYaml, ValidGrasp) {
@@ -257,14 +257,14 @@ TEST(HandYaml, UnknownTopLevelKey) {
 }
 
 TEST(HandYaml, WrongTypes) {
-  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: here"), "fingers[0].base",
+  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: here"), "fingers[0].paper->base",
                     "expected a list of 3 numbers");
-  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20]"), "fingers[0].base",
+  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20]"), "fingers[0].paper->base",
                     "got 2 items");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20, abc]"),
-                    "fingers[0].base[2]", "expected a number, got 'abc'");
+                    "fingers[0].paper->base[2]", "expected a number, got 'abc'");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, [20], 30]"),
-                    "fingers[0].base[1]", "expected a number");
+                    "fingers[0].paper->base[1]", "expected a number");
   EXPECT_HAND_ERROR(replace(kHand, "tip: [0, 20, 10]", "tip: {x: 0}"), "fingers[0].tip",
                     "expected a list of 3 numbers");
   EXPECT_HAND_ERROR(replace(kHand, "fingers:\n", "fingers: 3\nx:\n"), "fingers", "");
@@ -276,13 +276,13 @@ TEST(HandYaml, WrongTypes) {
 
 TEST(HandYaml, NonFinite) {
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, .nan, 30]"),
-                    "fingers[0].base[1]", "finite");
+                    "fingers[0].paper->base[1]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20, .inf]"),
-                    "fingers[0].base[2]", "finite");
+                    "fingers[0].paper->base[2]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "[-15, 15], [90, 270]", "[-.inf, 15], [90, 270]"),
-                    "fingers[1].limits[0][0]", "finite");
+                    "fingers[1].paper->limits[0][0]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 1e999, 30]"),
-                    "fingers[0].base[1]", "");
+                    "fingers[0].paper->base[1]", "");
   EXPECT_GRASP_ERROR(replace(kGrasp, "[1, 0, 0, 200]", "[1, 0, 0, -.inf]"), "object_in_world[1][3]",
                      "finite");
 }
@@ -305,15 +305,15 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
   // Small error: normalised silently.
   const HandModel h = parse_hand_yaml(
       replace(kHand, "abduction_axis: [1, 0, 0]", "abduction_axis: [1.0005, 0.0003, 0]"), "h.yaml");
-  EXPECT_NEAR(h.fingers[0].abduction_axis.norm(), 1, 1e-15);
-  EXPECT_NEAR(h.fingers[0].zero_flexion_axis.norm(), 1, 1e-15);
+  EXPECT_NEAR(h.fingers[0].paper->abduction_axis.norm(), 1, 1e-15);
+  EXPECT_NEAR(h.fingers[0].paper->zero_flexion_axis.norm(), 1, 1e-15);
   // zero_flexion_axis orthogonalised against the abduction axis.
-  EXPECT_NEAR(h.fingers[0].abduction_axis.dot(h.fingers[0].zero_flexion_axis), 0, 1e-15);
+  EXPECT_NEAR(h.fingers[0].paper->abduction_axis.dot(h.fingers[0].paper->zero_flexion_axis), 0, 1e-15);
   const HandModel h2 = parse_hand_yaml(
       replace(kHand, "zero_flexion_axis: [0, 1, 0]", "zero_flexion_axis: [0.0008, 1, 0.0002]"),
       "h.yaml");
-  EXPECT_NEAR(h2.fingers[0].zero_flexion_axis.norm(), 1, 1e-15);
-  EXPECT_NEAR(h2.fingers[0].abduction_axis.dot(h2.fingers[0].zero_flexion_axis), 0, 1e-15);
+  EXPECT_NEAR(h2.fingers[0].paper->zero_flexion_axis.norm(), 1, 1e-15);
+  EXPECT_NEAR(h2.fingers[0].paper->abduction_axis.dot(h2.fingers[0].paper->zero_flexion_axis), 0, 1e-15);
   const Grasp g =
       parse_grasp_yaml(replace(kGrasp, "normal: [0, 0, 1]", "normal: [0, 0, 0.9995]"), "g.yaml");
   EXPECT_NEAR(g.contacts[0].normal.norm(), 1, 1e-15);
@@ -326,7 +326,7 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
 
   // Large error: refused, with the norm.
   EXPECT_HAND_ERROR(replace(kHand, "abduction_axis: [1, 0, 0]", "abduction_axis: [1.01, 0, 0]"),
-                    "fingers[0].abduction_axis", "norm is 1.01");
+                    "fingers[0].paper->abduction_axis", "norm is 1.01");
   EXPECT_HAND_ERROR(replace(kHand, "tip_normal: [0, 0, 1]", "tip_normal: [0, 0, 0]"),
                     "fingers[0].tip_normal", "unit vector");
   EXPECT_GRASP_ERROR(replace(kGrasp, "normal: [1, 0, 0]", "normal: [2, 0, 0]"),
@@ -334,10 +334,10 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
   // Not orthogonal.
   EXPECT_HAND_ERROR(
       replace(kHand, "zero_flexion_axis: [0, 1, 0]", "zero_flexion_axis: [0.1, 0.99498744, 0]"),
-      "fingers[0].zero_flexion_axis", "orthogonal");
+      "fingers[0].paper->zero_flexion_axis", "orthogonal");
   EXPECT_HAND_ERROR(
       replace(kHand, "zero_flexion_axis: [0, -1, 0]", "zero_flexion_axis: [-1, 0, 0]"),
-      "fingers[1].zero_flexion_axis", "orthogonal");
+      "fingers[1].paper->zero_flexion_axis", "orthogonal");
 }
 
 TEST(HandYaml, Phalanges) {
@@ -354,22 +354,22 @@ TEST(HandYaml, Phalanges) {
 TEST(HandYaml, Limits) {
   const std::string index_limits = "[[-15, 15], [-90, 0], [0, 90], [0, 90]]";
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90]]"),
-                    "fingers[0].limits", "four [lo, hi] pairs");
+                    "fingers[0].paper->limits", "four [lo, hi] pairs");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90], [0, 90], [0, 1]]"),
-                    "fingers[0].limits", "four [lo, hi] pairs");
+                    "fingers[0].paper->limits", "four [lo, hi] pairs");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0, 3], [0, 90], [0, 90]]"),
-                    "fingers[0].limits[1]", "a pair [lo, hi]");
+                    "fingers[0].paper->limits[1]", "a pair [lo, hi]");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [90, 0], [0, 90]]"),
-                    "fingers[0].limits[2]", "phi_3");
+                    "fingers[0].paper->limits[2]", "phi_3");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90], [0, 361]]"),
-                    "fingers[0].limits[3]", "full turn");
+                    "fingers[0].paper->limits[3]", "full turn");
   // A full turn is allowed.
   EXPECT_NO_THROW(parse_hand_yaml(
       replace(kHand, index_limits, "[[-180, 180], [-90, 0], [0, 90], [0, 90]]"), "h.yaml"));
   std::string rad = replace(kHand, "angle: deg", "angle: rad");
   rad = replace(rad, index_limits, "[[-0.2, 0.2], [-1, 0], [0, 1], [0, 6.3]]");
   rad = replace(rad, "[90, 270]", "[1, 4]");
-  EXPECT_HAND_ERROR(rad, "fingers[0].limits[3]", "full turn");
+  EXPECT_HAND_ERROR(rad, "fingers[0].paper->limits[3]", "full turn");
 }
 
 TEST(HandYaml, FingerNames) {
@@ -499,9 +499,9 @@ TEST(HandYaml, FuzzMutationsNeverCrash) {
         const HandModel h = parse_hand_yaml(text, "fuzz.yaml");
         EXPECT_FALSE(h.fingers.empty());
         for (const auto& f : h.fingers) {
-          EXPECT_NEAR(f.abduction_axis.norm(), 1, 1e-12);
-          EXPECT_GT(f.proximal, 0);
-          for (const auto& l : f.limits) EXPECT_FALSE(l.is_empty());
+          EXPECT_NEAR(f.paper->abduction_axis.norm(), 1, 1e-12);
+          EXPECT_GT(f.paper->proximal, 0);
+          for (const auto& l : f.paper->limits) EXPECT_FALSE(l.is_empty());
         }
       }
       ++parsed;

@@ -20,7 +20,7 @@ using test::Rng;
 using test::uniform;
 
 // Two couplings on four fingers: isolated solutions (dimension 0), as the MA-I experiment.
-const std::vector<Coupling> kCouplings = {{"ring", 3, 4}, {"middle", 3, 4}};
+const std::vector<Coupling> kCouplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
 
 PlantedGrasp random_planted(Rng& rng) {
   return plant_grasp(random_ma1_like_hand(rng), rng, 4, kCouplings);
@@ -55,7 +55,7 @@ TEST(LocalGraspSolver, UnknownsAreMinimal) {
   EXPECT_EQ(solver.unknown_count(), 4 * 4 - 2 + 6);
   EXPECT_EQ(solver.residual_count(), 24);
   HandModel coupled_hand = p.hand;
-  coupled_hand.couplings = {{"index", 3, 4}};
+  coupled_hand.couplings = {paper_coupling("index", 3, 4)};
   EXPECT_EQ(LocalGraspSolver(coupled_hand, p.grasp).unknown_count(), 4 * 4 - 3 + 6);
 }
 
@@ -141,7 +141,7 @@ TEST(LocalGraspSolver, ConvergedResultsRealiseTheGraspWithinLimits) {
       if (!r.within_limits) continue;
       for (std::size_t j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i)
-          EXPECT_TRUE(p.hand.fingers[j].limits[i].contains(r.configuration.joints[j][i]));
+          EXPECT_TRUE(p.hand.fingers[j].joints[i].limits.contains(r.configuration.joints[j][i]));
     }
   }
   EXPECT_GT(converged, 0);

@@ -17,6 +17,7 @@
 #include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/HandSummary.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/io/ViewerPage.hpp"
@@ -335,6 +336,11 @@ int main(int argc, char** argv) {
   export_cmd->add_option("grasp", grasp_file, "the grasp (YAML)")->required();
   export_cmd->add_option("--hand", hand_file, "the hand (YAML); default: the grasp file's 'hand:'");
 
+  auto* hand_cmd = app.add_subcommand(
+      "hand", "print a hand as read: fingers, joints with limits, couplings, paper fingers");
+  std::string hand_summary_file;
+  hand_cmd->add_option("hand", hand_summary_file, "the hand (YAML)")->required();
+
   auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");
   SolverOptions grasp_options;
   grasp_options.threads = cores;
@@ -414,6 +420,10 @@ int main(int argc, char** argv) {
           f.system, "grasp " + grasp_file + " on hand " + p.hand.name + " (lengths in units of " +
                         std::to_string(f.length_scale) + " m), expected dimension " +
                         std::to_string(f.expected_dimension));
+      return 0;
+    }
+    if (*hand_cmd) {
+      std::cout << hand_summary(read_hand_yaml(hand_summary_file));
       return 0;
     }
     if (*grasp_cmd)

@@ -34,9 +34,18 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
   const Interval inverse_scale = Interval(1.0) / Interval(f.length_scale);
   for (std::size_t j = 0; j < f.fingers.size(); ++j) {
     const FingerVariables& v = f.fingers[j];
-    const FingerModel& m = hand.fingers[v.finger];
     Finger finger;
     finger.variables = v;
+    finger.contact_point = scaled_vector(grasp.contacts[j].point, inverse_scale);
+    finger.object_normal = f.object_normals[j];
+    // A general finger takes part in the pose's enclosure (its fingertip and normal) only.
+    finger.paper = hand.fingers[v.finger].paper.has_value();
+    if (!finger.paper) {
+      fingers_.push_back(finger);
+      continue;
+    }
+    const PaperFinger& m = *hand.fingers[v.finger].paper;
+    const std::string& name = hand.fingers[v.finger].name;
     finger.r0 = m.zero_flexion_axis;
     finger.r1 = m.abduction_axis;
     finger.e = m.zero_flexion_axis.cross(m.abduction_axis);  // as the formulation computes it
@@ -45,8 +54,6 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
     finger.middle = Interval(m.middle) * inverse_scale;
     finger.tip = scaled_vector(m.tip, inverse_scale);
     finger.tip_normal = m.tip_normal;
-    finger.contact_point = scaled_vector(grasp.contacts[j].point, inverse_scale);
-    finger.object_normal = f.object_normals[j];
     // Coupled joints share variables: each joint's range is what all its partners allow.
     for (int i = 0; i < 4; ++i) {
       finger.limits[i] = m.limits[i];
@@ -72,7 +79,7 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
       norm = std::max(norm, row);
     }
     if (!(norm < 0.25))
-      throw std::invalid_argument("finger '" + m.name + "': axes far from orthonormal");
+      throw std::invalid_argument("finger '" + name + "': axes far from orthonormal");
     finger.coordinate_error = (Interval(norm) / (Interval(1.0) - Interval(norm))).hi();
     // N = lambda v (the formulation's normal equation): |v| = |n^| since O is a rotation,
     // |N| = |M alpha| with |alpha| = |m^|, so lambda = |N| / |v| lies in this interval.
@@ -182,7 +189,7 @@ void FingerInverseKinematics::contract(Box& box) {
   for (int round = 0; round < 6; ++round) {
     const Box before = box;
     for (const auto& finger : fingers_)
-      if (!contract_finger(finger, box)) {
+      if (finger.paper && !contract_finger(finger, box)) {
         box.set_empty();
         return;
       }

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <string>
 
+#include "allgrasp/hand/CouplingGroups.hpp"
 #include "allgrasp/system/AngleArc.hpp"
+#include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
 
@@ -35,8 +37,130 @@ Vector frame_times(const Vector& a, const Vector& b, const Vector& c, const Eige
          scaled(Polynomial(Interval(w.z()) * scale), c);
 }
 
-Eigen::Vector3d rotate(const Eigen::Vector3d& v, const Eigen::Vector3d& axis, double angle) {
-  return Eigen::AngleAxisd(angle, axis.normalized()) * v;
+// Consecutive joints whose axes are parallel to within this (radians) form a planar run.
+constexpr double kParallelTolerance = 1e-9;
+
+bool parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.cross(b).norm() < kParallelTolerance;
+}
+
+struct ChainKinematics {
+  Vector point, normal;  // the fingertip's contact point (scaled) and outward normal
+};
+
+// The fingertip of a general finger (design.md section 2, "General fingers") in the cosines
+// and sines of its joints, built backwards from the tip as in the product of exponentials:
+// joint i turns what follows it about the line (o_i, u_i), x -> o_i + R(u_i, theta_i)(x - o_i).
+// A run of parallel axes turns by the absolute angles Theta_l = theta_first + ... (+-) theta_l,
+// whose cosines and sines A_l, B_l are auxiliary (angle sums, bilinear), so a constant vector
+// after the run is linear in them (the paper's planar shortcut). A vector that is not constant
+// (the rest of the chain) enters through its coordinates beta, gamma across the axis, auxiliary
+// variables, so that R(u, Theta) x = alpha u + (A beta - B gamma) e1 + (B beta + A gamma) e2
+// stays bilinear. Every equation is linear, square or bilinear, and there are as many as
+// auxiliary variables (the system stays square).
+template <class Define>
+ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariables& v,
+                                 PolynomialSystem& system, const Interval& inverse_scale,
+                                 Define& define) {
+  const std::string& n = finger.name;
+  auto var = [](int i) { return Polynomial::variable(i); };
+  auto constant = [](const Interval& c) { return Polynomial(c); };
+  auto scaled_point = [&](const Eigen::Vector3d& p) {
+    return std::array<Interval, 3>{Interval(p.x()) * inverse_scale, Interval(p.y()) * inverse_scale,
+                                   Interval(p.z()) * inverse_scale};
+  };
+  ChainKinematics out;
+  // While the chain beyond is rigid, its point and normal are constants (enclosed).
+  std::array<Interval, 3> point_constant = scaled_point(finger.tip_frame * finger.tip);
+  const Eigen::Vector3d tip_normal = finger.tip_frame.linear() * finger.tip_normal;
+  std::array<Interval, 3> normal_constant = {Interval(tip_normal.x()), Interval(tip_normal.y()),
+                                             Interval(tip_normal.z())};
+  bool rigid = true;
+  // R(u, Theta) w for a constant w (given as its enclosure): (u.w) u + A (w - (u.w) u) + B u x w.
+  auto turn_constant = [&](const Eigen::Vector3d& u, const std::array<Interval, 3>& w,
+                           const Polynomial& A, const Polynomial& B) {
+    const Interval along = Interval(u.x()) * w[0] + Interval(u.y()) * w[1] + Interval(u.z()) * w[2];
+    const std::array<Interval, 3> across = {
+        Interval(u.y()) * w[2] - Interval(u.z()) * w[1],
+        Interval(u.z()) * w[0] - Interval(u.x()) * w[2],
+        Interval(u.x()) * w[1] - Interval(u.y()) * w[0]};
+    Vector r;
+    for (int k = 0; k < 3; ++k)
+      r[k] = constant(along * Interval(u[k])) + constant(w[k] - along * Interval(u[k])) * A +
+             constant(across[k]) * B;
+    return r;
+  };
+  // R(u, Theta) x for a vector x of polynomials, through its auxiliary coordinates.
+  auto turn_variable = [&](const Eigen::Vector3d& u, const Vector& x, const Polynomial& A,
+                           const Polynomial& B, const std::string& name) {
+    const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+    auto along = [&](const Eigen::Vector3d& axis) {
+      return constant(Interval(axis.x())) * x[0] + constant(Interval(axis.y())) * x[1] +
+             constant(Interval(axis.z())) * x[2];
+    };
+    const Polynomial alpha = along(u);
+    const Polynomial beta = var(define(name + "_beta", along(e1)));
+    const Polynomial gamma = var(define(name + "_gamma", along(e2)));
+    const Polynomial first = A * beta - B * gamma, second = B * beta + A * gamma;
+    Vector r;
+    for (int k = 0; k < 3; ++k)
+      r[k] = constant(Interval(u[k])) * alpha + constant(Interval(e1[k])) * first +
+             constant(Interval(e2[k])) * second;
+    return r;
+  };
+  auto limits = [&](int i) { return finger.joints[static_cast<std::size_t>(i)].limits; };
+  for (int last = finger.joint_count() - 1; last >= 0;) {
+    int first = last;
+    while (first > 0 && parallel(finger.joints[static_cast<std::size_t>(first - 1)].axis,
+                                 finger.joints[static_cast<std::size_t>(last)].axis))
+      --first;
+    const Eigen::Vector3d& u = finger.joints[static_cast<std::size_t>(first)].axis;
+    std::vector<Polynomial> A(finger.joints.size()), B(finger.joints.size());
+    A[first] = var(v.cosine[first]);
+    B[first] = var(v.sine[first]);
+    Interval range = limits(first);
+    for (int l = first + 1; l <= last; ++l) {
+      const double sign = u.dot(finger.joints[static_cast<std::size_t>(l)].axis) > 0 ? 1.0 : -1.0;
+      const Polynomial c = var(v.cosine[l]), s = var(v.sine[l]);
+      const std::string k = std::to_string(l + 1);
+      const int a = define(n + "_A" + k, A[l - 1] * c - constant(Interval(sign)) * B[l - 1] * s,
+                           Interval(-1.0, 1.0));
+      const int b = define(n + "_B" + k, B[l - 1] * c + constant(Interval(sign)) * A[l - 1] * s,
+                           Interval(-1.0, 1.0));
+      range = range + Interval(sign) * limits(l);
+      add_arc_limits(system, a, b, range);
+      A[l] = var(a);
+      B[l] = var(b);
+    }
+    const std::string name = n + "_" + std::to_string(last + 1);
+    // The point: o_first + sum_l R(Theta_l)(o_{l+1} - o_l) + R(Theta_last)(x - o_last).
+    const auto point_at = [&](int l) {
+      return scaled_point(finger.joints[static_cast<std::size_t>(l)].point);
+    };
+    Vector point = constant_vector(finger.joints[static_cast<std::size_t>(first)].point,
+                                   inverse_scale);
+    for (int l = first; l < last; ++l) {
+      const auto a = point_at(l), b = point_at(l + 1);
+      point = point + turn_constant(u, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, A[l], B[l]);
+    }
+    const auto o = point_at(last);
+    if (rigid) {
+      point = point + turn_constant(u,
+                                    {point_constant[0] - o[0], point_constant[1] - o[1],
+                                     point_constant[2] - o[2]},
+                                    A[last], B[last]);
+      out.normal = turn_constant(u, normal_constant, A[last], B[last]);
+    } else {
+      Vector relative;
+      for (int k = 0; k < 3; ++k) relative[k] = out.point[k] - constant(o[k]);
+      point = point + turn_variable(u, relative, A[last], B[last], name);
+      out.normal = turn_variable(u, out.normal, A[last], B[last], name + "_normal");
+    }
+    out.point = point;
+    rigid = false;
+    last = first - 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -61,6 +185,16 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
     for (int k = 0; k < 3; ++k) equal(a[k], b[k]);
   };
   auto var = [](int i) { return Polynomial::variable(i); };
+  // An auxiliary variable equal to `definition`, its domain the definition's range (within
+  // `bound` when given: the range of a wide sum overestimates what the geometry allows).
+  auto define = [&](const std::string& name, const Polynomial& definition,
+                    const Interval& bound = Interval::entire()) {
+    const int index =
+        add(name, intersect(definition.evaluate(system.domain()), bound), VariableRole::kAuxiliary);
+    equal(var(index), definition);
+    f.definitions.emplace_back(index, definition);
+    return index;
+  };
   // An auxiliary vector equal to `definition`, its domain the definition's range.
   auto define_vector = [&](const std::string& name, const Vector& definition) {
     std::array<int, 3> index{};
@@ -88,43 +222,60 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   const double origin_bound = ((Interval(f.length_scale) + Interval(nearest)) * inverse_scale).hi();
   f.origin = add_vector("o0", Interval(-origin_bound, origin_bound), VariableRole::kOriginal);
 
-  std::vector<Coupling> couplings = hand.couplings;
-  couplings.insert(couplings.end(), grasp.couplings.begin(), grasp.couplings.end());
   int coupled = 0;
-  for (const auto& contact : grasp.contacts) {
+  const CouplingGroups groups = grasp_coupling_groups(hand, grasp, coupled);
+  int freedoms = 0;
+  for (std::size_t j = 0; j < grasp.contacts.size(); ++j) {
     FingerVariables v;
-    v.finger = hand.find(contact.finger);
+    v.finger = hand.find(grasp.contacts[j].finger);
     const FingerModel& m = hand.fingers[v.finger];
-    // Joint i shares the variables of `partner[i]` (a union of the couplings on this finger).
-    std::array<int, 4> partner{0, 1, 2, 3};
-    auto root = [&](int i) {
-      while (partner[i] != i) i = partner[i];
-      return i;
-    };
-    for (const auto& k : couplings) {
-      if (k.finger != m.name) continue;
-      const int a = root(k.first - 1), b = root(k.second - 1);
-      if (a != b) ++coupled;
-      partner[std::max(a, b)] = std::min(a, b);
-    }
-    for (int i = 0; i < 4; ++i) {
-      const int r = root(i);
-      if (r == i) {
+    freedoms += m.joint_count();
+    v.cosine.assign(m.joints.size(), -1);
+    v.sine.assign(m.joints.size(), -1);
+    for (int i = 0; i < m.joint_count(); ++i) {
+      const JointTie tie = groups.find(static_cast<int>(j), i);
+      const Interval& limits = m.paper ? m.paper->limits[i] : m.joints[i].limits;
+      if (tie.root_finger == static_cast<int>(j) && tie.root_joint == i) {
         const std::string k = std::to_string(i + 1);
         v.cosine[i] = add(m.name + "_c" + k, Interval(-1.0, 1.0), VariableRole::kOriginal);
         v.sine[i] = add(m.name + "_s" + k, Interval(-1.0, 1.0), VariableRole::kOriginal);
         equal(var(v.cosine[i]) * var(v.cosine[i]) + var(v.sine[i]) * var(v.sine[i]),
               constant(Interval(1.0)));
+      } else if (tie.identity()) {
+        const FingerVariables& root = tie.root_finger == static_cast<int>(j)
+                                          ? v
+                                          : f.fingers[static_cast<std::size_t>(tie.root_finger)];
+        v.cosine[i] = root.cosine[tie.root_joint];
+        v.sine[i] = root.sine[tie.root_joint];
       } else {
-        v.cosine[i] = v.cosine[r];
-        v.sine[i] = v.sine[r];
+        continue;  // its own variables, auxiliary, after every original one (below)
       }
-      add_arc_limits(system, v.cosine[i], v.sine[i], m.limits[i]);
+      add_arc_limits(system, v.cosine[i], v.sine[i], limits);
     }
     f.fingers.push_back(v);
-    f.object_normals.push_back(contact.normal);
+    f.object_normals.push_back(grasp.contacts[j].normal);
   }
-  f.expected_dimension = 6 - static_cast<int>(grasp.contacts.size()) - coupled;
+  // Joints coupled with a ratio of -1 or an offset: (c, s) = (cos o c_r - m sin o s_r,
+  // sin o c_r + m cos o s_r), exact for theta = m theta_r + o, m = +-1.
+  for (std::size_t j = 0; j < f.fingers.size(); ++j) {
+    FingerVariables& v = f.fingers[j];
+    const FingerModel& m = hand.fingers[v.finger];
+    for (int i = 0; i < m.joint_count(); ++i) {
+      if (v.cosine[i] >= 0) continue;
+      const JointTie tie = groups.find(static_cast<int>(j), i);
+      const FingerVariables& root = f.fingers[static_cast<std::size_t>(tie.root_finger)];
+      const Polynomial c = var(root.cosine[tie.root_joint]), s = var(root.sine[tie.root_joint]);
+      const Interval co = cos(Interval(tie.offset)), so = sin(Interval(tie.offset));
+      const Interval ratio(tie.ratio);
+      const std::string k = std::to_string(i + 1);
+      v.cosine[i] = define(m.name + "_c" + k, constant(co) * c - constant(ratio * so) * s,
+                           Interval(-1.0, 1.0));
+      v.sine[i] = define(m.name + "_s" + k, constant(so) * c + constant(ratio * co) * s,
+                         Interval(-1.0, 1.0));
+      add_arc_limits(system, v.cosine[i], v.sine[i], m.paper ? m.paper->limits[i] : m.joints[i].limits);
+    }
+  }
+  f.expected_dimension = freedoms - coupled + 6 - 5 * static_cast<int>(grasp.contacts.size());
 
   // Auxiliary variables, each defined by equations (the solver contracts them but neither
   // splits on them nor minimises them by LP).
@@ -139,69 +290,80 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   for (std::size_t j = 0; j < grasp.contacts.size(); ++j) {
     const Contact& contact = grasp.contacts[j];
     FingerVariables& v = f.fingers[j];
-    const FingerModel& m = hand.fingers[v.finger];
-    const std::string& n = m.name;
+    const FingerModel& finger = hand.fingers[v.finger];
+    const std::string& n = finger.name;
     auto c = [&](int i) { return var(v.cosine[i]); };
     auto s = [&](int i) { return var(v.sine[i]); };
-    // Absolute flexion angles theta_3 = phi_2 + phi_3, theta_4 = theta_3 + phi_4 (angle sums).
-    for (int k = 0; k < 2; ++k) {
-      const std::string name = std::to_string(k + 3);
-      v.absolute_cosine[k] = add(n + "_a" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
-      v.absolute_sine[k] = add(n + "_b" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
-      const Polynomial pc = k == 0 ? c(1) : var(v.absolute_cosine[0]);
-      const Polynomial ps = k == 0 ? s(1) : var(v.absolute_sine[0]);
-      equal(var(v.absolute_cosine[k]), pc * c(k + 2) - ps * s(k + 2));
-      equal(var(v.absolute_sine[k]), ps * c(k + 2) + pc * s(k + 2));
-      Interval range = m.limits[1];
-      for (int i = 2; i <= k + 2; ++i) range = range + m.limits[i];
-      add_arc_limits(system, v.absolute_cosine[k], v.absolute_sine[k], range);
-    }
-    const Polynomial c2 = c(1), s2 = s(1), a3 = var(v.absolute_cosine[0]),
-                     b3 = var(v.absolute_sine[0]), a4 = var(v.absolute_cosine[1]),
-                     b4 = var(v.absolute_sine[1]);
-    // In the finger's constant frame: r2 = c1 r0 - s1 e and w = r2 x r1 = c1 e + s1 r0 with
-    // e = r0 x r1; phalanx i points along a_i r1 + b_i w, and t4 = r2 x p4 = a4 w - b4 r1.
-    const Eigen::Vector3d& r1 = m.abduction_axis;
-    const Eigen::Vector3d& r0 = m.zero_flexion_axis;
-    const Eigen::Vector3d e = r0.cross(r1);
-    const Vector r2 = scaled(c(0), constant_vector(r0)) + scaled(-s(0), constant_vector(e));
-    // along_r1 + W w with W an auxiliary variable (defined by `along_w`): then w brings the
-    // two products W c1 and W s1 instead of one per term of W.
-    auto lever = [&](const Vector& along_r1, const Polynomial& along_w, const std::string& name) {
-      const int index = add(name, along_w.evaluate(system.domain()), VariableRole::kAuxiliary);
-      equal(var(index), along_w);
-      const Polynomial W = var(index);
-      return std::pair<int, Vector>(index, along_r1 + scaled(W * c(0), constant_vector(e)) +
-                                               scaled(W * s(0), constant_vector(r0)));
-    };
-    // Contact position: q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ = o0 + (o1, o2, o3) x^.
-    const Interval l2 = Interval(m.proximal) * inverse_scale,
-                   l3 = Interval(m.middle) * inverse_scale;
-    const Interval tx = Interval(m.tip.x()) * inverse_scale,
-                   ty = Interval(m.tip.y()) * inverse_scale,
-                   tz = Interval(m.tip.z()) * inverse_scale;
-    const Polynomial along_r1 =
-        constant(l2) * c2 + constant(l3) * a3 + constant(ty) * a4 - constant(tz) * b4;
-    const Polynomial along_w =
-        constant(l2) * s2 + constant(l3) * b3 + constant(ty) * b4 + constant(tz) * a4;
-    auto [position_lever, fingertip_offset] =
-        lever(scaled(along_r1, constant_vector(r1)), along_w, n + "_W");
-    v.position_lever = position_lever;
-    const Vector fingertip =
-        constant_vector(m.base, inverse_scale) + fingertip_offset + scaled(constant(tx), r2);
+    Vector normal;
     // The fingertip point as its own (auxiliary) vector, so that the rigidity constraints
-    // between fingertips below can use it.
-    v.fingertip = define_vector(n + "_P", fingertip);
-    equal_vectors(variable_vector(v.fingertip),
-                  o0 + frame_times(o1, o2, o3, contact.point, inverse_scale));
-    // Opposed outward normals: N = (r2, p4, t4) m^ = lambda v, v = -(o1, o2, o3) n^.
-    const Eigen::Vector3d& mh = m.tip_normal;
-    const Polynomial normal_r1 = constant(Interval(mh.y())) * a4 - constant(Interval(mh.z())) * b4;
-    const Polynomial normal_w = constant(Interval(mh.y())) * b4 + constant(Interval(mh.z())) * a4;
-    auto [normal_lever, normal_offset] =
-        lever(scaled(normal_r1, constant_vector(r1)), normal_w, n + "_K");
-    v.normal_lever = normal_lever;
-    const Vector normal = normal_offset + scaled(constant(Interval(mh.x())), r2);
+    // between fingertips below can use it: P = o0 + (o1, o2, o3) x^.
+    auto contact_position = [&](const Vector& fingertip) {
+      v.fingertip = define_vector(n + "_P", fingertip);
+      equal_vectors(variable_vector(v.fingertip),
+                    o0 + frame_times(o1, o2, o3, contact.point, inverse_scale));
+    };
+    if (finger.paper) {
+      const PaperFinger& m = *finger.paper;
+      // Absolute flexion angles theta_3 = phi_2 + phi_3, theta_4 = theta_3 + phi_4 (angle sums).
+      for (int k = 0; k < 2; ++k) {
+        const std::string name = std::to_string(k + 3);
+        v.absolute_cosine[k] = add(n + "_a" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+        v.absolute_sine[k] = add(n + "_b" + name, Interval(-1.0, 1.0), VariableRole::kAuxiliary);
+        const Polynomial pc = k == 0 ? c(1) : var(v.absolute_cosine[0]);
+        const Polynomial ps = k == 0 ? s(1) : var(v.absolute_sine[0]);
+        equal(var(v.absolute_cosine[k]), pc * c(k + 2) - ps * s(k + 2));
+        equal(var(v.absolute_sine[k]), ps * c(k + 2) + pc * s(k + 2));
+        Interval range = m.limits[1];
+        for (int i = 2; i <= k + 2; ++i) range = range + m.limits[i];
+        add_arc_limits(system, v.absolute_cosine[k], v.absolute_sine[k], range);
+      }
+      const Polynomial c2 = c(1), s2 = s(1), a3 = var(v.absolute_cosine[0]),
+                       b3 = var(v.absolute_sine[0]), a4 = var(v.absolute_cosine[1]),
+                       b4 = var(v.absolute_sine[1]);
+      // In the finger's constant frame: r2 = c1 r0 - s1 e and w = r2 x r1 = c1 e + s1 r0 with
+      // e = r0 x r1; phalanx i points along a_i r1 + b_i w, and t4 = r2 x p4 = a4 w - b4 r1.
+      const Eigen::Vector3d& r1 = m.abduction_axis;
+      const Eigen::Vector3d& r0 = m.zero_flexion_axis;
+      const Eigen::Vector3d e = r0.cross(r1);
+      const Vector r2 = scaled(c(0), constant_vector(r0)) + scaled(-s(0), constant_vector(e));
+      // along_r1 + W w with W an auxiliary variable (defined by `along_w`): then w brings the
+      // two products W c1 and W s1 instead of one per term of W.
+      auto lever = [&](const Vector& along_r1, const Polynomial& along_w, const std::string& name) {
+        const int index = add(name, along_w.evaluate(system.domain()), VariableRole::kAuxiliary);
+        equal(var(index), along_w);
+        const Polynomial W = var(index);
+        return std::pair<int, Vector>(index, along_r1 + scaled(W * c(0), constant_vector(e)) +
+                                                 scaled(W * s(0), constant_vector(r0)));
+      };
+      // Contact position: q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ = o0 + (o1, o2, o3) x^.
+      const Interval l2 = Interval(m.proximal) * inverse_scale,
+                     l3 = Interval(m.middle) * inverse_scale;
+      const Interval tx = Interval(m.tip.x()) * inverse_scale,
+                     ty = Interval(m.tip.y()) * inverse_scale,
+                     tz = Interval(m.tip.z()) * inverse_scale;
+      const Polynomial along_r1 =
+          constant(l2) * c2 + constant(l3) * a3 + constant(ty) * a4 - constant(tz) * b4;
+      const Polynomial along_w =
+          constant(l2) * s2 + constant(l3) * b3 + constant(ty) * b4 + constant(tz) * a4;
+      auto [position_lever, fingertip_offset] =
+          lever(scaled(along_r1, constant_vector(r1)), along_w, n + "_W");
+      v.position_lever = position_lever;
+      contact_position(constant_vector(m.base, inverse_scale) + fingertip_offset +
+                       scaled(constant(tx), r2));
+      // Opposed outward normals: N = (r2, p4, t4) m^ = lambda v, v = -(o1, o2, o3) n^.
+      const Eigen::Vector3d& mh = m.tip_normal;
+      const Polynomial normal_r1 = constant(Interval(mh.y())) * a4 - constant(Interval(mh.z())) * b4;
+      const Polynomial normal_w = constant(Interval(mh.y())) * b4 + constant(Interval(mh.z())) * a4;
+      auto [normal_lever, normal_offset] =
+          lever(scaled(normal_r1, constant_vector(r1)), normal_w, n + "_K");
+      v.normal_lever = normal_lever;
+      normal = normal_offset + scaled(constant(Interval(mh.x())), r2);
+    } else {
+      const ChainKinematics chain = chain_kinematics(finger, v, system, inverse_scale, define);
+      contact_position(chain.point);
+      normal = chain.normal;
+    }
+    // Opposed outward normals: N = lambda v, v = -(o1, o2, o3) n^.
     v.normal_scale = add(n + "_lambda", Interval(0.0, 2.0), VariableRole::kAuxiliary);
     v.opposed_normal = add_vector(n + "_v", unit, VariableRole::kAuxiliary);
     const Vector opposed = variable_vector(v.opposed_normal);
@@ -238,22 +400,6 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   return f;
 }
 
-FingerFrames finger_frames(const FingerModel& m, const std::array<double, 4>& phi) {
-  FingerFrames fr;
-  fr.r2 = rotate(m.zero_flexion_axis, m.abduction_axis, phi[0]);
-  fr.p2 = rotate(m.abduction_axis, fr.r2, phi[1]);
-  fr.p3 = rotate(fr.p2, fr.r2, phi[2]);
-  fr.p4 = rotate(fr.p3, fr.r2, phi[3]);
-  return fr;
-}
-
-FingertipContact fingertip_contact(const FingerModel& m, const FingerFrames& frames) {
-  Eigen::Matrix3d distal;
-  distal << frames.r2, frames.p4, frames.r2.cross(frames.p4);
-  return {m.base + m.proximal * frames.p2 + m.middle * frames.p3 + distal * m.tip,
-          distal * m.tip_normal};
-}
-
 std::vector<double> configuration_point(const GraspFormulation& f, const HandModel& hand,
                                         const HandConfiguration& configuration) {
   std::vector<double> x(f.system.size(), 0.0);
@@ -268,33 +414,39 @@ std::vector<double> configuration_point(const GraspFormulation& f, const HandMod
   }
   for (std::size_t j = 0; j < f.fingers.size(); ++j) {
     const FingerVariables& v = f.fingers[j];
-    const FingerModel& m = hand.fingers[v.finger];
+    const FingerModel& finger = hand.fingers[v.finger];
     const auto& phi = configuration.joints[j];
     // A coupled joint takes its partner's variables; write each pair once, from the partner
     // (the lower joint), so that a configuration breaking a coupling violates the equations.
-    for (int i = 3; i >= 0; --i) {
+    for (int i = finger.joint_count() - 1; i >= 0; --i) {
       x[v.cosine[i]] = std::cos(phi[i]);
       x[v.sine[i]] = std::sin(phi[i]);
     }
-    const double theta3 = phi[1] + phi[2], theta4 = theta3 + phi[3];
-    const double a3 = std::cos(theta3), b3 = std::sin(theta3), a4 = std::cos(theta4),
-                 b4 = std::sin(theta4);
-    x[v.absolute_cosine[0]] = a3;
-    x[v.absolute_sine[0]] = b3;
-    x[v.absolute_cosine[1]] = a4;
-    x[v.absolute_sine[1]] = b4;
-    const double s = 1.0 / f.length_scale;
-    x[v.position_lever] =
-        s * (m.proximal * std::sin(phi[1]) + m.middle * b3 + m.tip.y() * b4 + m.tip.z() * a4);
-    x[v.normal_lever] = m.tip_normal.y() * b4 + m.tip_normal.z() * a4;
+    if (finger.paper) {
+      const PaperFinger& m = *finger.paper;
+      const double theta3 = phi[1] + phi[2], theta4 = theta3 + phi[3];
+      const double a3 = std::cos(theta3), b3 = std::sin(theta3), a4 = std::cos(theta4),
+                   b4 = std::sin(theta4);
+      x[v.absolute_cosine[0]] = a3;
+      x[v.absolute_sine[0]] = b3;
+      x[v.absolute_cosine[1]] = a4;
+      x[v.absolute_sine[1]] = b4;
+      const double s = 1.0 / f.length_scale;
+      x[v.position_lever] =
+          s * (m.proximal * std::sin(phi[1]) + m.middle * b3 + m.tip.y() * b4 + m.tip.z() * a4);
+      x[v.normal_lever] = m.tip_normal.y() * b4 + m.tip_normal.z() * a4;
+    }
     x[v.normal_scale] = 1.0;
     const Eigen::Vector3d opposed = -(O * f.object_normals[j]);
-    const Eigen::Vector3d tip = fingertip_contact(m, finger_frames(m, phi)).point / f.length_scale;
+    const Eigen::Vector3d tip = finger_contact(finger, phi).point / f.length_scale;
     for (int k = 0; k < 3; ++k) {
       x[v.opposed_normal[k]] = opposed[k];
       x[v.fingertip[k]] = tip[k];
     }
   }
+  // The general fingers' auxiliary variables, each from those defined before it.
+  for (const auto& [index, definition] : f.definitions)
+    x[static_cast<std::size_t>(index)] = definition.evaluate(x).mid();
   // The fingertip differences, in the order formulate_grasp adds them.
   for (std::size_t i = 0, pair = 0; i < f.fingers.size(); ++i)
     for (std::size_t j = i + 1; j < f.fingers.size(); ++j, ++pair)
@@ -312,7 +464,7 @@ GraspResidual grasp_residual(const HandModel& hand, const Grasp& grasp,
   for (std::size_t j = 0; j < grasp.contacts.size(); ++j) {
     const Contact& c = grasp.contacts[j];
     const FingerModel& m = hand.fingers[hand.find(c.finger)];
-    const FingertipContact tip = fingertip_contact(m, finger_frames(m, configuration.joints[j]));
+    const FingertipContact tip = finger_contact(m, configuration.joints[j]);
     r.distance = std::max(r.distance, (tip.point - (o0 + O * c.point)).norm());
     const Eigen::Vector3d& a = tip.normal;
     const Eigen::Vector3d b = -(O * c.normal);
@@ -328,9 +480,10 @@ namespace allgrasp {
 HandConfiguration decode_configuration(const GraspFormulation& f, const Box& box) {
   HandConfiguration c;
   for (const auto& v : f.fingers) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = std::atan2(box[v.sine[i]].mid(), box[v.cosine[i]].mid());
-    c.joints.push_back(phi);
+    std::vector<double> theta(v.cosine.size());
+    for (std::size_t i = 0; i < theta.size(); ++i)
+      theta[i] = std::atan2(box[v.sine[i]].mid(), box[v.cosine[i]].mid());
+    c.joints.push_back(theta);
   }
   Eigen::Vector3d o1, o2, o0;
   for (int k = 0; k < 3; ++k) {

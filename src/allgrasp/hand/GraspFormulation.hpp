@@ -22,11 +22,13 @@ namespace allgrasp {
 // Where each unknown of the formulation lives in the system.
 struct FingerVariables {
   int finger = -1;  // index in the hand
-  // c_{j,i}, s_{j,i} for phi_1 .. phi_4; a coupled joint has the indices of its partner.
-  std::array<int, 4> cosine{}, sine{};
-  // Auxiliary: cosine and sine of the absolute flexion phi_2 + phi_3 and phi_2 + phi_3 + phi_4,
-  // the fingertip's lever along w (position and normal), lambda and v = -O n^.
-  std::array<int, 2> absolute_cosine{}, absolute_sine{};
+  // c_{j,i}, s_{j,i} per joint of the chain; a joint coupled 1:1 to another has its indices, a
+  // joint coupled with another ratio or an offset has auxiliary ones (linear in its partner's).
+  std::vector<int> cosine, sine;
+  // The paper's finger only (FingerModel::paper): cosine and sine of the absolute flexion
+  // phi_2 + phi_3 and phi_2 + phi_3 + phi_4 and the fingertip's lever along w (position and
+  // normal). Every finger: lambda and v = -O n^.
+  std::array<int, 2> absolute_cosine{-1, -1}, absolute_sine{-1, -1};
   int position_lever = -1, normal_lever = -1, normal_scale = -1;
   std::array<int, 3> opposed_normal{};
   std::array<int, 3> fingertip{};  // the contact point P_j on the fingertip (palm frame)
@@ -42,16 +44,21 @@ struct GraspFormulation {
   // Lengths in the system are metres divided by this (the hand's reach), so that positions
   // and unit vectors have comparable ranges.
   double length_scale = 1;
-  // 6 - n - couplings among the grasp's fingers (negative: over-constrained).
+  // Joint freedoms of the grasp's fingers (less one per independent coupling) + 6 - 5 n
+  // (negative: over-constrained).
   int expected_dimension = 0;
+  // Auxiliary variables of general fingers with their definitions (variable = polynomial of
+  // earlier ones), in the order they were added: configuration_point evaluates them in turn.
+  std::vector<std::pair<int, Polynomial>> definitions;
 };
 
 // The grasp must have been checked against the hand (check_grasp_against_hand).
 GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp);
 
-// A configuration: joint angles per grasp finger (radians) and the object pose T_ho (metres).
+// A configuration: joint angles per grasp finger, in chain order (radians), and the object
+// pose T_ho (metres).
 struct HandConfiguration {
-  std::vector<std::array<double, 4>> joints;
+  std::vector<std::vector<double>> joints;
   Eigen::Matrix4d object_pose = Eigen::Matrix4d::Identity();
 };
 
@@ -59,19 +66,6 @@ struct HandConfiguration {
 // check a planted configuration against the equations.
 std::vector<double> configuration_point(const GraspFormulation& formulation, const HandModel& hand,
                                         const HandConfiguration& configuration);
-
-// Forward kinematics of one finger: the unit vectors r2, p2, p3, p4 (palm frame) for angles phi.
-struct FingerFrames {
-  Eigen::Vector3d r2, p2, p3, p4;
-};
-FingerFrames finger_frames(const FingerModel& finger, const std::array<double, 4>& phi);
-
-// The fingertip's contact point and outward normal in the palm frame, from the distal frame
-// (r2, p4, r2 x p4): q1 + l2 p2 + l3 p3 + (r2, p4, t4) q^ and (r2, p4, t4) m^.
-struct FingertipContact {
-  Eigen::Vector3d point, normal;
-};
-FingertipContact fingertip_contact(const FingerModel& finger, const FingerFrames& frames);
 
 // Residuals of a configuration: the largest fingertip-to-contact distance (metres) and the
 // largest angle between the fingertip normal and the opposed object normal (radians).

@@ -16,10 +16,16 @@ namespace {
 std::vector<AngleVariable> grasp_angles(const HandModel& hand,
                                         const GraspFormulation& formulation) {
   std::vector<AngleVariable> angles;
-  for (const auto& v : formulation.fingers)
-    for (int i = 0; i < 4; ++i)
-      angles.push_back({hand.fingers[v.finger].name + " joint " + std::to_string(i + 1),
-                        hand.fingers[v.finger].limits[i], v.cosine[i], v.sine[i]});
+  for (const auto& v : formulation.fingers) {
+    const FingerModel& m = hand.fingers[v.finger];
+    for (int i = 0; i < m.joint_count(); ++i) {
+      // A joint coupled with a ratio or offset has auxiliary variables: not an LP objective.
+      if (formulation.system.variable(v.cosine[i]).role != VariableRole::kOriginal) continue;
+      angles.push_back({m.name + " joint " + std::to_string(i + 1),
+                        m.paper ? m.paper->limits[i] : m.joints[i].limits, v.cosine[i],
+                        v.sine[i]});
+    }
+  }
   return angles;
 }
 

@@ -1,11 +1,21 @@
 // The constant description of a hand and of a grasp (design.md sections 2 and 4), in metres
 // and radians whatever the file's units. Algorithms take these as read-only models.
+//
+// A finger is a serial chain of revolute joints from the palm to a tip link (design.md section
+// 2, "General fingers"), described at the zero configuration (every joint angle 0) in the palm
+// frame: each joint turns everything after it about its axis line, so the forward kinematics
+// is a product of exponentials (Brockett 1984; Murray, Li and Sastry, "A Mathematical
+// Introduction to Robotic Manipulation", 1994, ch. 3). A finger with the paper's structure
+// (abduction, then three parallel flexions) also carries the paper's parameters, which the
+// formulation and the closed-form finger inverse kinematics use.
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "allgrasp/interval/Interval.hpp"
@@ -20,10 +30,9 @@ struct Units {
   double radians_per_angle() const;
 };
 
-// A finger of four revolute joints: abduction about r1 (fixed in the palm), then three
-// parallel flexion joints about r2 (design.md section 2).
-struct FingerModel {
-  std::string name;
+// The paper's finger: abduction about r1 (fixed in the palm), then three parallel flexion
+// joints about r2 (design.md section 2). Its angles phi_1..phi_4 are the chain's joint angles.
+struct PaperFinger {
   Eigen::Vector3d base;               // q_{j,1}
   Eigen::Vector3d abduction_axis;     // r_{j,1}, unit
   Eigen::Vector3d zero_flexion_axis;  // r_{j,0}, unit, orthogonal to r_{j,1}
@@ -33,10 +42,47 @@ struct FingerModel {
   std::array<Interval, 4> limits;     // phi_1 .. phi_4
 };
 
-// phi_{finger, first} = phi_{finger, second} (joints numbered 1 to 4).
+// A revolute joint at the zero configuration, in the palm frame.
+struct FingerJoint {
+  std::string name;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // a point of the axis line
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit; positive angles turn by the right hand
+  Interval limits = Interval(-M_PI, M_PI);          // radians
+};
+
+struct FingerModel {
+  std::string name;
+  std::vector<FingerJoint> joints;  // from the palm to the tip
+  // The tip link's frame at the zero configuration (palm frame), and the contact point and
+  // outward normal on the fingertip in that frame.
+  Eigen::Isometry3d tip_frame = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tip_normal = Eigen::Vector3d::UnitZ();
+  std::optional<PaperFinger> paper;  // set when the finger is the paper's (same angles)
+
+  int joint_count() const { return static_cast<int>(joints.size()); }
+};
+
+// The chain of the paper's finger: joint 1 about r1 through q1, joints 2-4 about r0 through q1,
+// q1 + l2 r1 and q1 + (l2 + l3) r1 (every phalanx along r1 at phi = 0), the distal frame
+// (r0, r1, r0 x r1) at the last of them. Joint names are `name`_phi1 .. _phi4.
+FingerModel paper_finger_model(const std::string& name, const PaperFinger& paper);
+
+// theta_second = ratio * theta_first + offset, joints by name (design.md section 4). A file may
+// also number the joints of one finger ({finger, joints: [a, b]}, 1-based, in chain order):
+// then `finger`, `first_joint` and `second_joint` hold them until resolve_coupling_names
+// gives the names. `field` is where the file gave it, for messages.
 struct Coupling {
+  std::string first, second;
+  double ratio = 1, offset = 0;
   std::string finger;
-  int first = 0, second = 0;
+  int first_joint = 0, second_joint = 0;
+  std::string field;
+};
+
+struct JointIndex {
+  int finger = -1, joint = -1;  // -1: no such joint
+  bool found() const { return finger >= 0; }
 };
 
 struct HandModel {
@@ -45,12 +91,28 @@ struct HandModel {
   std::vector<Coupling> couplings;  // mechanical couplings of the hand
   Units units;                      // of the file, for reporting
   std::string file;
+  std::string description;  // the URDF or MJCF file the hand was read from ("" for YAML)
 
   // Index of the finger named `name`, or -1.
   int find(const std::string& name) const;
+  // The finger and chain position of the joint named `name`.
+  JointIndex find_joint(const std::string& name) const;
   // A bound on the distance from the palm origin of any point a finger can reach.
   double reach() const;
 };
+
+// Forward kinematics of a finger at joint angles `theta` (one per joint): the fingertip contact
+// point and outward normal in the palm frame, and each joint's point (after the joints before it
+// have turned), the links' ends for drawing.
+struct FingertipContact {
+  Eigen::Vector3d point, normal;
+};
+FingertipContact finger_contact(const FingerModel& finger, const std::vector<double>& theta);
+std::vector<Eigen::Vector3d> finger_joint_points(const FingerModel& finger,
+                                                 const std::vector<double>& theta);
+// The rigid motion of the tip link from the zero configuration (palm frame).
+Eigen::Isometry3d finger_motion(const FingerModel& finger, const std::vector<double>& theta,
+                                int joints = -1);
 
 // One contact of a grasp: the finger and its point and outward normal in the object frame.
 struct Contact {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "allgrasp/hand/CouplingGroups.hpp"
+
 namespace allgrasp {
 
 namespace {
@@ -20,29 +22,23 @@ Eigen::Matrix3d rotation_exponential(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
-// Union-find over the 4n joints, to merge coupled joints into one unknown.
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 struct FingerPose {
-  Eigen::Vector3d tip, normal;                 // contact point and outward normal of the fingertip
-  std::array<Eigen::Vector3d, 4> axis, pivot;  // each joint's axis and a point on it
+  Eigen::Vector3d tip, normal;  // contact point and outward normal of the fingertip
+  std::vector<Eigen::Vector3d> axis, pivot;  // each joint's axis and a point on it, now
 };
 
-FingerPose finger_pose(const FingerModel& m, const std::array<double, 4>& phi) {
-  const FingerFrames frames = finger_frames(m, phi);
-  const FingertipContact contact = fingertip_contact(m, frames);
+FingerPose finger_pose(const FingerModel& m, const std::vector<double>& theta) {
+  const FingertipContact contact = finger_contact(m, theta);
   FingerPose pose;
   pose.tip = contact.point;
   pose.normal = contact.normal;
-  // The chain is serial: joint 1 turns everything about r1 through the base (where the
-  // abduction and first flexion axes meet), the flexion joints turn the rest of the finger
-  // about r2 through the base and the two distal axis points.
-  pose.axis = {m.abduction_axis, frames.r2, frames.r2, frames.r2};
-  pose.pivot = {m.base, m.base, m.base + m.proximal * frames.p2,
-                m.base + m.proximal * frames.p2 + m.middle * frames.p3};
+  // The chain is serial: joint i turns everything after it about its axis as the joints before
+  // it have placed it.
+  for (int i = 0; i < m.joint_count(); ++i) {
+    const Eigen::Isometry3d before = finger_motion(m, theta, i);
+    pose.axis.push_back(before.linear() * m.joints[static_cast<std::size_t>(i)].axis);
+    pose.pivot.push_back(before * m.joints[static_cast<std::size_t>(i)].point);
+  }
   return pose;
 }
 
@@ -52,35 +48,36 @@ LocalGraspSolver::LocalGraspSolver(const HandModel& hand, const Grasp& grasp,
                                    LocalSolverOptions options)
     : hand_(hand), grasp_(grasp), options_(options), reach_(hand.reach()) {
   const int n = static_cast<int>(grasp_.contacts.size());
-  std::vector<int> parent(4 * n);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<Coupling> couplings = hand_.couplings;
-  couplings.insert(couplings.end(), grasp_.couplings.begin(), grasp_.couplings.end());
+  int independent = 0;
+  const CouplingGroups groups = grasp_coupling_groups(hand_, grasp_, independent);
   for (int j = 0; j < n; ++j) {
     FingerData data;
     data.finger = hand_.find(grasp_.contacts[j].finger);
     data.point = grasp_.contacts[j].point;
     data.normal = grasp_.contacts[j].normal;
     fingers_.push_back(data);
-    for (const Coupling& k : couplings)
-      if (k.finger == grasp_.contacts[j].finger)
-        parent[find_root(parent, 4 * j + k.first - 1)] = find_root(parent, 4 * j + k.second - 1);
   }
-  // Number the groups in joint order, so the first joint of a group represents it.
-  std::vector<int> unknown_of_root(4 * n, -1);
+  // One unknown per group, numbered in joint order, so the first joint of a group represents it.
   for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < 4; ++i) {
-      const int root = find_root(parent, 4 * j + i);
-      const Interval& limit = hand_.fingers[fingers_[j].finger].limits[i];
-      if (unknown_of_root[root] < 0) {
-        unknown_of_root[root] = joint_unknowns_++;
+    FingerData& data = fingers_[j];
+    const FingerModel& m = hand_.fingers[data.finger];
+    for (int i = 0; i < m.joint_count(); ++i) {
+      const JointTie tie = groups.find(j, i);
+      const Interval& limit = m.joints[i].limits;
+      data.ratio.push_back(tie.ratio);
+      data.offset.push_back(tie.offset);
+      if (tie.root_finger == j && tie.root_joint == i) {
+        data.unknown.push_back(joint_unknowns_++);
         unknown_limits_.push_back(limit);
         representative_.emplace_back(j, i);
       } else {
-        Interval& group = unknown_limits_[unknown_of_root[root]];
-        group = Interval(std::max(group.lo(), limit.lo()), std::min(group.hi(), limit.hi()));
+        const int u = fingers_[tie.root_finger].unknown[tie.root_joint];
+        data.unknown.push_back(u);
+        // theta = ratio u + offset within the limit: u within (limit - offset) / ratio.
+        const Interval mapped = (limit - Interval(tie.offset)) * Interval(tie.ratio);
+        Interval& group = unknown_limits_[u];
+        group = Interval(std::max(group.lo(), mapped.lo()), std::min(group.hi(), mapped.hi()));
       }
-      fingers_[j].unknown[i] = unknown_of_root[root];
     }
   }
 }
@@ -88,9 +85,10 @@ LocalGraspSolver::LocalGraspSolver(const HandModel& hand, const Grasp& grasp,
 HandConfiguration LocalGraspSolver::coupled(const HandConfiguration& configuration) const {
   HandConfiguration c = configuration;
   for (std::size_t j = 0; j < fingers_.size(); ++j)
-    for (int i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < fingers_[j].unknown.size(); ++i) {
       const auto [finger, joint] = representative_[fingers_[j].unknown[i]];
-      c.joints[j][i] = configuration.joints[finger][joint];
+      c.joints[j][i] =
+          fingers_[j].ratio[i] * configuration.joints[finger][joint] + fingers_[j].offset[i];
     }
   return c;
 }
@@ -118,9 +116,10 @@ Eigen::MatrixXd LocalGraspSolver::jacobian(const HandConfiguration& configuratio
     const int row = 6 * static_cast<int>(j);
     // A revolute joint moves a point p at axis x (p - pivot) and turns a vector v at axis x v;
     // coupled joints share an unknown, so their columns add.
-    for (int i = 0; i < 4; ++i) {
-      jac.block<3, 1>(row, f.unknown[i]) += pose.axis[i].cross(pose.tip - pose.pivot[i]) / reach_;
-      jac.block<3, 1>(row + 3, f.unknown[i]) += pose.axis[i].cross(pose.normal);
+    for (std::size_t i = 0; i < f.unknown.size(); ++i) {
+      jac.block<3, 1>(row, f.unknown[i]) +=
+          f.ratio[i] * pose.axis[i].cross(pose.tip - pose.pivot[i]) / reach_;
+      jac.block<3, 1>(row + 3, f.unknown[i]) += f.ratio[i] * pose.axis[i].cross(pose.normal);
     }
     // Object: origin += reach * dt; R exp([w]x) x ~ R x - R [x]x w.
     jac.block<3, 3>(row, t) = -Eigen::Matrix3d::Identity();
@@ -134,7 +133,8 @@ HandConfiguration LocalGraspSolver::moved(const HandConfiguration& configuration
                                           const Eigen::VectorXd& step) const {
   HandConfiguration c = configuration;
   for (std::size_t j = 0; j < fingers_.size(); ++j)
-    for (int i = 0; i < 4; ++i) c.joints[j][i] += step[fingers_[j].unknown[i]];
+    for (std::size_t i = 0; i < fingers_[j].unknown.size(); ++i)
+      c.joints[j][i] += fingers_[j].ratio[i] * step[fingers_[j].unknown[i]];
   c.object_pose.topRightCorner<3, 1>() += reach_ * step.segment<3>(joint_unknowns_);
   const Eigen::Matrix3d turned = configuration.object_pose.topLeftCorner<3, 3>() *
                                  rotation_exponential(step.segment<3>(joint_unknowns_ + 3));
@@ -146,8 +146,8 @@ HandConfiguration LocalGraspSolver::moved(const HandConfiguration& configuration
 bool LocalGraspSolver::wrap_into_limits(HandConfiguration& configuration) const {
   bool inside = true;
   for (std::size_t j = 0; j < fingers_.size(); ++j)
-    for (int i = 0; i < 4; ++i) {
-      const Interval& limit = unknown_limits_[fingers_[j].unknown[i]];
+    for (std::size_t i = 0; i < fingers_[j].unknown.size(); ++i) {
+      const Interval& limit = hand_.fingers[fingers_[j].finger].joints[i].limits;
       double& phi = configuration.joints[j][i];
       // The representative of phi in [lo, lo + 2 pi): the same joint position.
       phi = limit.lo() + std::fmod(std::fmod(phi - limit.lo(), 2 * M_PI) + 2 * M_PI, 2 * M_PI);
@@ -215,8 +215,9 @@ HandConfiguration LocalGraspSolver::random_start(std::mt19937_64& rng, StartPose
   const int n = static_cast<int>(fingers_.size());
   Eigen::Matrix3Xd tips(3, n), points(3, n);
   for (int j = 0; j < n; ++j) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = angle[fingers_[j].unknown[i]];
+    std::vector<double> phi;
+    for (std::size_t i = 0; i < fingers_[j].unknown.size(); ++i)
+      phi.push_back(fingers_[j].ratio[i] * angle[fingers_[j].unknown[i]] + fingers_[j].offset[i]);
     c.joints.push_back(phi);
     tips.col(j) = finger_pose(hand_.fingers[fingers_[j].finger], phi).tip;
     points.col(j) = fingers_[j].point;
@@ -249,7 +250,7 @@ bool same_configuration(const HandConfiguration& a, const HandConfiguration& b,
                         double joint_tolerance, double pose_tolerance) {
   if (a.joints.size() != b.joints.size()) return false;
   for (std::size_t j = 0; j < a.joints.size(); ++j)
-    for (int i = 0; i < 4; ++i)
+    for (std::size_t i = 0; i < a.joints[j].size() && i < b.joints[j].size(); ++i)
       if (std::abs(a.joints[j][i] - b.joints[j][i]) > joint_tolerance) return false;
   return (a.object_pose.topRows<3>() - b.object_pose.topRows<3>()).cwiseAbs().maxCoeff() <=
          pose_tolerance;

@@ -71,7 +71,9 @@ class LocalGraspSolver {
   struct FingerData {
     int finger = -1;                // index in the hand
     Eigen::Vector3d point, normal;  // contact in the object frame
-    std::array<int, 4> unknown{};   // joint unknown of each joint
+    // Each joint's angle is ratio * (its group's unknown) + offset.
+    std::vector<int> unknown;
+    std::vector<double> ratio, offset;
   };
   // Sets each coupled joint equal to its group's first joint.
   HandConfiguration coupled(const HandConfiguration& configuration) const;

@@ -33,9 +33,12 @@ std::string vector_text(const Eigen::Vector3d& v) {
 
 std::string couplings_text(const std::vector<Coupling>& couplings) {
   std::string text = "couplings:\n";
-  for (const Coupling& k : couplings)
-    text += "  - {finger: " + k.finger + ", joints: [" + std::to_string(k.first) + ", " +
-            std::to_string(k.second) + "]}\n";
+  for (const Coupling& k : couplings) {
+    text += "  - {joints: [\"" + k.first + "\", \"" + k.second + "\"]";
+    if (k.ratio != 1) text += ", ratio: " + number(k.ratio);
+    if (k.offset != 0) text += ", offset: " + number(k.offset);
+    text += "}\n";
+  }
   return couplings.empty() ? "" : text;
 }
 
@@ -56,8 +59,7 @@ HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count) {
   // The little finger beside the ring finger; the first four are drawn first, as always, so
   // that a seed gives the same four-finger hand whatever the count.
   for (int j = 0; j < finger_count; ++j) {
-    FingerModel f;
-    f.name = names[j];
+    PaperFinger f;
     const double across = j < 4 ? -0.067 + 0.067 * j : -0.134;
     f.base = Eigen::Vector3d(0.01, across, 0.2) + 0.01 * random_unit(rng);
     f.abduction_axis = random_unit(rng);
@@ -70,7 +72,7 @@ HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count) {
         Eigen::Vector3d(uniform(rng, -0.2, 0.2), uniform(rng, -0.2, 0.2), 1).normalized();
     f.limits = {Interval(-0.3, 0.3), Interval(-1.6, 0.0), Interval(0.0, 1.6), Interval(0.0, 1.6)};
     if (j == 3) f.limits[1] = Interval(1.5, 4.7);
-    hand.fingers.push_back(f);
+    hand.fingers.push_back(paper_finger_model(names[j], f));
   }
   return hand;
 }
@@ -82,7 +84,7 @@ Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& con
   const Eigen::Vector3d origin = configuration.object_pose.topRightCorner<3, 1>();
   for (int j = 0; j < finger_count; ++j) {
     const FingerModel& m = hand.fingers[j];
-    const FingertipContact tip = fingertip_contact(m, finger_frames(m, configuration.joints[j]));
+    const FingertipContact tip = finger_contact(m, configuration.joints[j]);
     grasp.contacts.push_back({m.name, rotation.transpose() * (tip.point - origin),
                               -(rotation.transpose() * tip.normal)});
   }
@@ -101,12 +103,20 @@ PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger
   p.configuration.object_pose.topRightCorner<3, 1>() = origin;
   for (int j = 0; j < finger_count; ++j) {
     const FingerModel& m = hand.fingers[j];
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = uniform(rng, m.limits[i].lo(), m.limits[i].hi());
-    // A coupled joint copies its partner; the planted joints keep the same limits (3 and 4).
-    for (const Coupling& k : couplings)
-      if (k.finger == m.name) phi[k.second - 1] = phi[k.first - 1];
-    p.configuration.joints.push_back(phi);
+    std::vector<double> theta;
+    for (const FingerJoint& joint : m.joints)
+      theta.push_back(uniform(rng, joint.limits.lo(), joint.limits.hi()));
+    p.configuration.joints.push_back(theta);
+  }
+  // A coupled joint follows its partner (in the order given; the callers' couplings keep
+  // it within its limits).
+  for (const Coupling& k : couplings) {
+    const JointIndex a = hand.find_joint(k.first), b = hand.find_joint(k.second);
+    if (!a.found() || !b.found() || a.finger >= finger_count || b.finger >= finger_count)
+      throw std::invalid_argument("plant_grasp: coupling " + k.first + " -> " + k.second +
+                                  " is not between the grasp's joints");
+    p.configuration.joints[b.finger][b.joint] =
+        k.ratio * p.configuration.joints[a.finger][a.joint] + k.offset;
   }
   p.grasp = grasp_of_configuration(hand, p.configuration, finger_count);
   p.grasp.couplings = couplings;
@@ -115,8 +125,12 @@ PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger
 
 void write_hand_yaml(const HandModel& hand, const std::string& path) {
   std::string text = "name: " + hand.name + "\nfingers:\n";
-  for (const FingerModel& f : hand.fingers) {
-    text += "  - name: " + f.name + "\n";
+  for (const FingerModel& finger : hand.fingers) {
+    if (!finger.paper)
+      throw std::invalid_argument("write_hand_yaml: finger '" + finger.name +
+                                  "' is not the paper's finger");
+    const PaperFinger& f = *finger.paper;
+    text += "  - name: " + finger.name + "\n";
     text += "    base: " + vector_text(f.base) + "\n";
     text += "    abduction_axis: " + vector_text(f.abduction_axis) + "\n";
     text += "    zero_flexion_axis: " + vector_text(f.zero_flexion_axis) + "\n";
@@ -130,6 +144,10 @@ void write_hand_yaml(const HandModel& hand, const std::string& path) {
     text += "]\n";
   }
   write_text(path, text + couplings_text(hand.couplings));
+}
+
+Coupling paper_coupling(const std::string& finger, int first, int second) {
+  return {finger + "_phi" + std::to_string(first), finger + "_phi" + std::to_string(second), 1, 0};
 }
 
 void write_grasp_yaml(const Grasp& grasp, const std::string& hand_path, const std::string& path) {

@@ -36,7 +36,10 @@ PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger
 
 // The hand and grasp as YAML files (design.md section 4, metres and radians), so that the
 // command line can solve a planted grasp. The grasp file names the hand file by its path.
+// The hand must have the paper's fingers only.
 void write_hand_yaml(const HandModel& hand, const std::string& path);
+// phi_second = phi_first on the paper's finger `finger` (joints 1..4).
+Coupling paper_coupling(const std::string& finger, int first, int second);
 void write_grasp_yaml(const Grasp& grasp, const std::string& hand_path, const std::string& path);
 
 }  // namespace allgrasp

@@ -9,8 +9,8 @@ HandConfiguration configuration_from_json(const nlohmann::json& joints, const nl
   const double radians = units.radians_per_angle(), metres = units.metres_per_length();
   HandConfiguration c;
   for (const Contact& contact : grasp.contacts) {
-    std::array<double, 4> phi{};
-    for (int i = 0; i < 4; ++i) phi[i] = joints[contact.finger][i].get<double>() * radians;
+    std::vector<double> phi;
+    for (const auto& angle : joints.at(contact.finger)) phi.push_back(angle.get<double>() * radians);
     c.joints.push_back(phi);
   }
   for (int row = 0; row < 3; ++row)

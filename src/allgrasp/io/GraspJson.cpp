@@ -13,20 +13,38 @@ nlohmann::json vector_json(const Eigen::Vector3d& v, double unit) {
   return {v[0] / unit, v[1] / unit, v[2] / unit};
 }
 
-// The hand's geometry as the viewer draws it (file units, like the rest of the result).
+// The hand's geometry as the viewer draws it (file units, like the rest of the result): each
+// finger's joints at the zero configuration (point and axis, palm frame) and its contact point
+// there, from which the viewer computes the product of exponentials; the paper's parameters
+// where the finger is the paper's.
 nlohmann::json hand_json(const HandModel& hand, double length_unit, double angle_unit) {
   nlohmann::json fingers = nlohmann::json::array();
   for (const FingerModel& m : hand.fingers) {
-    nlohmann::json limits = nlohmann::json::array();
-    for (const Interval& l : m.limits) limits.push_back({l.lo() / angle_unit, l.hi() / angle_unit});
-    fingers.push_back({{"name", m.name},
-                       {"base", vector_json(m.base, length_unit)},
-                       {"abduction_axis", vector_json(m.abduction_axis, 1)},
-                       {"zero_flexion_axis", vector_json(m.zero_flexion_axis, 1)},
-                       {"phalanges", {m.proximal / length_unit, m.middle / length_unit}},
-                       {"tip", vector_json(m.tip, length_unit)},
-                       {"tip_normal", vector_json(m.tip_normal, 1)},
-                       {"limits", limits}});
+    nlohmann::json joints = nlohmann::json::array();
+    for (const FingerJoint& joint : m.joints)
+      joints.push_back({{"name", joint.name},
+                        {"point", vector_json(joint.point, length_unit)},
+                        {"axis", vector_json(joint.axis, 1)},
+                        {"limits",
+                         {joint.limits.lo() / angle_unit, joint.limits.hi() / angle_unit}}});
+    nlohmann::json finger = {{"name", m.name},
+                             {"joints", joints},
+                             {"tip_point", vector_json(m.tip_frame * m.tip, length_unit)},
+                             {"tip_normal", vector_json(m.tip_frame.linear() * m.tip_normal, 1)}};
+    if (m.paper) {
+      const PaperFinger& p = *m.paper;
+      nlohmann::json limits = nlohmann::json::array();
+      for (const Interval& l : p.limits)
+        limits.push_back({l.lo() / angle_unit, l.hi() / angle_unit});
+      finger["paper"] = {{"base", vector_json(p.base, length_unit)},
+                         {"abduction_axis", vector_json(p.abduction_axis, 1)},
+                         {"zero_flexion_axis", vector_json(p.zero_flexion_axis, 1)},
+                         {"phalanges", {p.proximal / length_unit, p.middle / length_unit}},
+                         {"tip", vector_json(p.tip, length_unit)},
+                         {"tip_normal", vector_json(p.tip_normal, 1)},
+                         {"limits", limits}};
+    }
+    fingers.push_back(finger);
   }
   return {{"name", hand.name}, {"fingers", fingers}};
 }
@@ -38,6 +56,32 @@ double into_limits(double phi, const Interval& limits) {
   if (phi > limits.hi()) phi -= 2 * M_PI;
   return phi >= limits.lo() - 1e-9 && phi <= limits.hi() + 1e-9 ? phi
                                                                 : std::remainder(phi, 2 * M_PI);
+}
+
+// Each grasp finger's joint angles in chain order, taken into their limits, in the file's unit.
+nlohmann::json joints_json(const HandModel& hand, const GraspFormulation& f,
+                           const HandConfiguration& c, double angle_unit) {
+  nlohmann::json joints = nlohmann::json::object();
+  for (std::size_t i = 0; i < f.fingers.size(); ++i) {
+    const FingerModel& m = hand.fingers[f.fingers[i].finger];
+    nlohmann::json angles = nlohmann::json::array();
+    for (int q = 0; q < m.joint_count(); ++q)
+      angles.push_back(into_limits(c.joints[i][q], m.joints[q].limits) / angle_unit);
+    joints[m.name] = angles;
+  }
+  return joints;
+}
+
+// {joint name: angle} over the grasp's fingers (what a robot's controller takes).
+nlohmann::json joint_positions_json(const HandModel& hand, const GraspFormulation& f,
+                                    const HandConfiguration& c, double angle_unit) {
+  nlohmann::json positions = nlohmann::json::object();
+  for (std::size_t i = 0; i < f.fingers.size(); ++i) {
+    const FingerModel& m = hand.fingers[f.fingers[i].finger];
+    for (int q = 0; q < m.joint_count(); ++q)
+      positions[m.joints[q].name] = into_limits(c.joints[i][q], m.joints[q].limits) / angle_unit;
+  }
+  return positions;
 }
 
 nlohmann::json matrix_json(const Eigen::Matrix4d& m, double length_unit) {
@@ -60,12 +104,13 @@ nlohmann::json component_extent(const HandModel& hand, const GraspFormulation& f
   for (const FingerVariables& v : f.fingers) {
     const FingerModel& m = hand.fingers[v.finger];
     nlohmann::json ranges = nlohmann::json::array();
-    for (int q = 0; q < 4; ++q) {
+    for (int q = 0; q < m.joint_count(); ++q) {
+      const Interval& limits = m.joints[q].limits;
       Interval range = Interval::empty();
       for (int b : component.boxes)
         range = hull(range, angle_in_domain(angle_enclosure(box(b)[v.cosine[q]], box(b)[v.sine[q]],
-                                                            m.limits[q]),
-                                            m.limits[q]));
+                                                            limits),
+                                            limits));
       ranges.push_back({range.lo() / angle_unit, range.hi() / angle_unit});
     }
     joints[m.name] = ranges;
@@ -99,13 +144,8 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
     j["certified"] = s.certified;
     j["component"] =
         k < analysis.component_of.size() ? analysis.component_of[k] : static_cast<int>(k);
-    nlohmann::json joints = nlohmann::json::object();
-    for (std::size_t i = 0; i < f.fingers.size(); ++i) {
-      nlohmann::json angles = nlohmann::json::array();
-      for (double phi : c.joints[i]) angles.push_back(phi / angle_unit);
-      joints[hand.fingers[f.fingers[i].finger].name] = angles;
-    }
-    j["joints"] = joints;
+    j["joints"] = joints_json(hand, f, c, angle_unit);
+    j["joint_positions"] = joint_positions_json(hand, f, c, angle_unit);
     j["object_pose"] = matrix_json(c.object_pose, length_unit);
     if (grasp.object_in_world)
       j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
@@ -145,24 +185,27 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
         std::vector<Interval> point;
         for (double x : path.points[p]) point.emplace_back(x);
         const HandConfiguration config = decode_configuration(f, Box(std::move(point)));
-        nlohmann::json joints = nlohmann::json::object(), at_limit = nlohmann::json::array();
+        nlohmann::json at_limit = nlohmann::json::array();
         for (std::size_t i = 0; i < f.fingers.size(); ++i) {
           const FingerModel& m = hand.fingers[f.fingers[i].finger];
-          nlohmann::json angles = nlohmann::json::array();
-          for (int q = 0; q < 4; ++q) {
-            const double phi = into_limits(config.joints[i][q], m.limits[q]);
-            angles.push_back(phi / angle_unit);
+          for (int q = 0; q < m.joint_count(); ++q) {
+            const Interval& limits = m.joints[q].limits;
+            const double phi = into_limits(config.joints[i][q], limits);
             // At a limit: within the tolerance of it (a path that meets a limit ends on it,
             // trace_curve), or past it (a closed path is not clipped).
-            if (phi <= m.limits[q].lo() + limit_tolerance)
-              at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", "lower"}});
-            else if (phi >= m.limits[q].hi() - limit_tolerance)
-              at_limit.push_back({{"finger", m.name}, {"joint", q + 1}, {"side", "upper"}});
+            const char* side = phi <= limits.lo() + limit_tolerance   ? "lower"
+                               : phi >= limits.hi() - limit_tolerance ? "upper"
+                                                                      : nullptr;
+            if (side)
+              at_limit.push_back({{"finger", m.name},
+                                  {"joint", q + 1},
+                                  {"name", m.joints[q].name},
+                                  {"side", side}});
           }
-          joints[m.name] = angles;
         }
         points.push_back(
-            {{"joints", joints},
+            {{"joints", joints_json(hand, f, config, angle_unit)},
+             {"joint_positions", joint_positions_json(hand, f, config, angle_unit)},
              {"object_pose", matrix_json(config.object_pose, length_unit)},
              {"arc_length", arc},
              {"at_limit", at_limit},
@@ -191,10 +234,17 @@ std::string path_csv(const nlohmann::json& result) {
   out.precision(12);
   // The grasp's fingers, in contact order (the joints of each path point).
   std::vector<std::string> names;
-  for (const auto& c : result.at("contacts")) names.push_back(c.at("finger").get<std::string>());
+  std::vector<std::size_t> counts;
+  for (const auto& c : result.at("contacts")) {
+    names.push_back(c.at("finger").get<std::string>());
+    std::size_t count = 0;
+    for (const auto& finger : result.at("hand").at("fingers"))
+      if (finger.at("name") == names.back()) count = finger.at("joints").size();
+    counts.push_back(count);
+  }
   out << "component,point,arc_length";
-  for (const auto& n : names)
-    for (int q = 1; q <= 4; ++q) out << "," << n << "_phi" << q;
+  for (std::size_t f = 0; f < names.size(); ++f)
+    for (std::size_t q = 1; q <= counts[f]; ++q) out << "," << names[f] << "_phi" << q;
   out << ",object_x,object_y,object_z,at_limit,within_limits\n";
   const auto& components = result.at("components");
   for (std::size_t c = 0; c < components.size(); ++c) {
@@ -203,8 +253,9 @@ std::string path_csv(const nlohmann::json& result) {
     for (std::size_t p = 0; p < path.size(); ++p) {
       const auto& point = path[p];
       out << c << "," << p << "," << point.at("arc_length").get<double>();
-      for (const auto& n : names)
-        for (int q = 0; q < 4; ++q) out << "," << point.at("joints").at(n)[q].get<double>();
+      for (std::size_t f = 0; f < names.size(); ++f)
+        for (std::size_t q = 0; q < counts[f]; ++q)
+          out << "," << point.at("joints").at(names[f])[q].get<double>();
       for (int r = 0; r < 3; ++r) out << "," << point.at("object_pose")[r][3].get<double>();
       out << ",";
       const auto& limits = point.at("at_limit");

@@ -135,7 +135,7 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(field, "expected a joint number 1..4, got " + describe(n));
     }
-    if (j < 1 || j > 4) fail(field, "joint numbers run from 1 to 4, got " + std::to_string(j));
+    if (j < 1 || j > 7) fail(field, "joint numbers run from 1 to 4 (7 on a general finger), got " + std::to_string(j));
     return j;
   }
 
@@ -182,7 +182,9 @@ class Reader {
     return u;
   }
 
-  std::vector<Coupling> couplings(const YAML::Node& root) const {
+  // Couplings by joint name, {joints: [a, b], ratio, offset} (theta_b = ratio theta_a +
+  // offset), or by number within a finger, {finger, joints: [i, j]} (phi_j = phi_i).
+  std::vector<Coupling> couplings(const YAML::Node& root, const Units& units) const {
     std::vector<Coupling> out;
     const YAML::Node list = root["couplings"];
     if (!list.IsDefined() || list.IsNull()) return out;
@@ -191,18 +193,38 @@ class Reader {
       const std::string field = index("couplings", i);
       const YAML::Node c = list[i];
       expect_map(c, field);
-      check_keys(c, field, {"finger", "joints"});
+      check_keys(c, field, {"finger", "joints", "ratio", "offset"});
       Coupling coupling;
-      coupling.finger = text(required(c, "finger", field), join(field, "finger"));
+      coupling.field = field;
       const std::string jfield = join(field, "joints");
       const YAML::Node joints = required(c, "joints", field);
-      expect_size(joints, 2, jfield, "two joint numbers [a, b]");
-      coupling.first = joint(joints[0], index(jfield, 0));
-      coupling.second = joint(joints[1], index(jfield, 1));
-      if (coupling.first == coupling.second)
-        fail(jfield, "a coupling joins two different joints, got [" +
-                         std::to_string(coupling.first) + ", " + std::to_string(coupling.second) +
-                         "]");
+      if (c["finger"].IsDefined()) {
+        coupling.finger = text(c["finger"], join(field, "finger"));
+        expect_size(joints, 2, jfield, "two joint numbers [a, b]");
+        coupling.first_joint = joint(joints[0], index(jfield, 0));
+        coupling.second_joint = joint(joints[1], index(jfield, 1));
+        if (coupling.first_joint == coupling.second_joint)
+          fail(jfield, "a coupling joins two different joints, got [" +
+                           std::to_string(coupling.first_joint) + ", " +
+                           std::to_string(coupling.second_joint) + "]");
+      } else {
+        expect_size(joints, 2, jfield, "two joint names [a, b] (or give 'finger' and numbers)");
+        coupling.first = text(joints[0], index(jfield, 0));
+        coupling.second = text(joints[1], index(jfield, 1));
+        if (coupling.first == coupling.second)
+          fail(jfield, "a coupling joins two different joints, got '" + coupling.first + "' twice");
+      }
+      if (c["ratio"].IsDefined()) {
+        coupling.ratio = number(c["ratio"], join(field, "ratio"));
+        // Only +-1 keeps (cos, sin) of the coupled joint linear in its partner's: another ratio
+        // would need cos(m theta) of a non-integer m, which no polynomial gives exactly.
+        if (coupling.ratio != 1 && coupling.ratio != -1)
+          fail(join(field, "ratio"), "ratio " + format(coupling.ratio) +
+                                         " is not supported: only 1 and -1 couplings are exact "
+                                         "in the formulation (theta_b = +-theta_a + offset)");
+      }
+      if (c["offset"].IsDefined())
+        coupling.offset = number(c["offset"], join(field, "offset")) * units.radians_per_angle();
       out.push_back(coupling);
     }
     return out;
@@ -219,8 +241,8 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
                {"name", "base", "abduction_axis", "zero_flexion_axis", "phalanges", "tip",
                 "tip_normal", "limits"});
   const double m = units.metres_per_length();
-  FingerModel finger;
-  finger.name = r.text(r.required(f, "name", field), join(field, "name"));
+  PaperFinger finger;
+  const std::string name = r.text(r.required(f, "name", field), join(field, "name"));
   finger.base = m * r.vector3(r.required(f, "base", field), join(field, "base"));
   finger.abduction_axis =
       r.unit(r.required(f, "abduction_axis", field), join(field, "abduction_axis"));
@@ -269,8 +291,42 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
                          format(hi - lo) + " " + units.angle + ")");
     finger.limits[k] = hull(Interval(lo) * rad, Interval(hi) * rad);
   }
-  return finger;
+  return paper_finger_model(name, finger);
 }
+
+}  // namespace
+
+void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& hand,
+                            const std::string& file) {
+  const Reader r(file);
+  std::string names;
+  for (const auto& f : hand.fingers) names += (names.empty() ? "" : ", ") + f.name;
+  const std::string hand_name = hand.name.empty() ? hand.file : hand.name;
+  for (Coupling& c : couplings) {
+    if (!c.finger.empty()) {
+      const int f = hand.find(c.finger);
+      if (f < 0)
+        r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" +
+                                            hand_name + "' (fingers: " + names + ")");
+      const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+      for (int j : {c.first_joint, c.second_joint})
+        if (j < 1 || j > finger.joint_count())
+          r.fail(join(c.field, "joints"), "joint numbers of finger '" + finger.name +
+                                              "' run from 1 to " +
+                                              std::to_string(finger.joint_count()) + ", got " +
+                                              std::to_string(j));
+      c.first = finger.joints[static_cast<std::size_t>(c.first_joint - 1)].name;
+      c.second = finger.joints[static_cast<std::size_t>(c.second_joint - 1)].name;
+      c.finger.clear();
+    }
+    for (const std::string* joint : {&c.first, &c.second})
+      if (!hand.find_joint(*joint).found())
+        r.fail(join(c.field, "joints"),
+               "no joint named '" + *joint + "' in hand '" + hand_name + "'");
+  }
+}
+
+namespace {
 
 HandModel parse_hand(const std::string& text, const std::string& file) {
   const Reader r(file);
@@ -293,11 +349,8 @@ HandModel parse_hand(const std::string& text, const std::string& file) {
                                       index("fingers", static_cast<std::size_t>(other)));
     hand.fingers.push_back(std::move(finger));
   }
-  hand.couplings = r.couplings(root);
-  for (std::size_t i = 0; i < hand.couplings.size(); ++i)
-    if (hand.find(hand.couplings[i].finger) < 0)
-      r.fail(join(index("couplings", i), "finger"),
-             "no finger named '" + hand.couplings[i].finger + "' in the hand");
+  hand.couplings = r.couplings(root, hand.units);
+  resolve_coupling_names(hand.couplings, hand, file);
   return hand;
 }
 
@@ -333,13 +386,13 @@ Grasp parse_grasp(const std::string& text, const std::string& file) {
     grasp.contacts.push_back(std::move(contact));
   }
 
-  grasp.couplings = r.couplings(root);
-  for (std::size_t i = 0; i < grasp.couplings.size(); ++i) {
+  grasp.couplings = r.couplings(root, grasp.units);
+  for (const Coupling& k : grasp.couplings) {
+    if (k.finger.empty()) continue;
     bool used = false;
-    for (const auto& c : grasp.contacts) used = used || c.finger == grasp.couplings[i].finger;
+    for (const auto& c : grasp.contacts) used = used || c.finger == k.finger;
     if (!used)
-      r.fail(join(index("couplings", i), "finger"),
-             "finger '" + grasp.couplings[i].finger + "' has no contact in this grasp");
+      r.fail(join(k.field, "finger"), "finger '" + k.finger + "' has no contact in this grasp");
   }
 
   const YAML::Node pose = root["object_in_world"];
@@ -419,23 +472,20 @@ void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand) {
       if (grasp.contacts[k].finger == finger)
         r.fail(field, "finger '" + finger + "' already has a contact at " + index("contacts", k));
   }
-  for (std::size_t i = 0; i < grasp.couplings.size(); ++i) {
-    const Coupling& c = grasp.couplings[i];
-    const std::string field = index("couplings", i);
-    if (hand.find(c.finger) < 0)
-      r.fail(join(field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
-                                        "' (fingers: " + names + ")");
-    bool used = false;
-    for (const auto& contact : grasp.contacts) used = used || contact.finger == c.finger;
-    if (!used)
-      r.fail(join(field, "finger"), "finger '" + c.finger + "' has no contact in this grasp");
-    for (int j : {c.first, c.second})
-      if (j < 1 || j > 4)
-        r.fail(join(field, "joints"), "joint numbers run from 1 to 4, got " + std::to_string(j));
-    if (c.first == c.second)
-      r.fail(join(field, "joints"), "a coupling joins two different joints, got [" +
-                                        std::to_string(c.first) + ", " + std::to_string(c.second) +
-                                        "]");
+  std::vector<Coupling> couplings = grasp.couplings;
+  resolve_coupling_names(couplings, hand, grasp.file);
+  for (const Coupling& c : couplings) {
+    for (const std::string* joint : {&c.first, &c.second}) {
+      const JointIndex at = hand.find_joint(*joint);
+      bool used = false;
+      for (const auto& contact : grasp.contacts)
+        used = used || contact.finger == hand.fingers[static_cast<std::size_t>(at.finger)].name;
+      if (!used)
+        r.fail(join(c.field, "joints"),
+               "joint '" + *joint + "' is on finger '" +
+                   hand.fingers[static_cast<std::size_t>(at.finger)].name +
+                   "', which has no contact in this grasp");
+    }
   }
 }
 
@@ -447,6 +497,7 @@ GraspProblem read_grasp_problem(const std::string& grasp_file, const std::string
     throw InputError(grasp_file, "no hand: give 'hand:' in the grasp file or --hand HAND.yaml");
   p.hand = read_hand_yaml(hand_path);
   check_grasp_against_hand(p.grasp, p.hand);
+  resolve_coupling_names(p.grasp.couplings, p.hand, p.grasp.file);
   return p;
 }
 

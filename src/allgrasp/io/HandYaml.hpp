@@ -23,9 +23,14 @@ Grasp read_grasp_yaml(const std::string& path);
 Grasp parse_grasp_yaml(const std::string& text, const std::string& file);
 
 // Checks a grasp against a hand: every contact's finger is a finger of the hand, no finger
-// has two contacts, every coupling of the grasp names a finger of the hand used by the grasp,
-// with joints in 1..4 and first != second. Throws InputError naming the grasp file and field.
+// has two contacts, every coupling of the grasp names joints of the hand on fingers used by
+// the grasp. Throws InputError naming the grasp file and field.
 void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand);
+
+// Gives numbered couplings ({finger, joints: [i, j]}) the names of those joints and checks that
+// every named joint is a joint of the hand; InputError naming `file` and the coupling's field.
+void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& hand,
+                            const std::string& file);
 
 // A grasp file with its hand, checked against each other: the hand is `hand_file`, or the
 // grasp file's `hand:` when `hand_file` is empty (InputError naming the grasp file when

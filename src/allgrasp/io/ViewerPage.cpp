@@ -74,24 +74,21 @@ constexpr const char* kPageScript = R"page((function () {
   // that a headless browser can take pictures of given positions.
   const params = new URLSearchParams(location.search.slice(1) + '&' + location.hash.slice(1));
 
-  // Forward kinematics, the conventions of finger_frames() (GraspFormulation.cpp): r2 is r0
-  // turned about r1 by phi1; p2 is r1 turned about r2 by phi2; p3 is p2 turned by phi3 and p4
-  // is p3 turned by phi4, both about r2. The tip point is (r2, p4, r2 x p4) tip.
+  // Forward kinematics as the library's finger_contact(): the product of exponentials, each
+  // joint turning what follows it about its zero-configuration axis line. The points are the
+  // joints' points and, last, the contact point; coincident ones are one point.
   function fingerPoints(f, angles) {
-    const phi = angles.map(function (a) { return a * angleUnit; });
-    const r1 = v3(f.abduction_axis).normalize();
-    const r2 = v3(f.zero_flexion_axis).normalize().applyAxisAngle(r1, phi[0]).normalize();
-    const p2 = r1.clone().applyAxisAngle(r2, phi[1]);
-    const p3 = p2.clone().applyAxisAngle(r2, phi[2]);
-    const p4 = p3.clone().applyAxisAngle(r2, phi[3]);
-    const base = v3(f.base);
-    const knuckle = base.clone().addScaledVector(p2, f.phalanges[0]);
-    const last = knuckle.clone().addScaledVector(p3, f.phalanges[1]);
-    const t4 = r2.clone().cross(p4);
-    const tip = last.clone().addScaledVector(r2, f.tip[0]).addScaledVector(p4, f.tip[1])
-                    .addScaledVector(t4, f.tip[2]);
-    return [base, knuckle, last, tip];
+    const points = f.joints.map(function (j) { return v3(j.point); });
+    points.push(v3(f.tip_point));
+    for (let i = f.joints.length - 1; i >= 0; --i) {
+      const o = v3(f.joints[i].point), u = v3(f.joints[i].axis).normalize();
+      const a = angles[i] * angleUnit;
+      for (let k = i + 1; k < points.length; ++k)
+        points[k] = points[k].sub(o).applyAxisAngle(u, a).add(o);
+    }
+    return points.filter(function (p, k) { return k === 0 || p.distanceTo(points[k - 1]) > 0; });
   }
+  function fingerBase(f) { return v3(f.joints[0].point); }
 
   function poseMatrix(T) {
     const m = new THREE.Matrix4();
@@ -102,7 +99,12 @@ constexpr const char* kPageScript = R"page((function () {
 
   // The size of things: a fraction of the hand's typical phalanx.
   let phalanx = 0;
-  R.hand.fingers.forEach(function (f) { phalanx += (f.phalanges[0] + f.phalanges[1]) / 2; });
+  R.hand.fingers.forEach(function (f) {
+    const p = fingerPoints(f, f.joints.map(function () { return 0; }));
+    let length = 0;
+    for (let k = 1; k < p.length; ++k) length += p[k].distanceTo(p[k - 1]);
+    phalanx += length / Math.max(1, p.length - 1);
+  });
   phalanx = phalanx / Math.max(1, R.hand.fingers.length) || 1;
   const radius = 0.12 * phalanx;
 
@@ -159,14 +161,14 @@ constexpr const char* kPageScript = R"page((function () {
   function drawPalm() {
     const box = new THREE.Box3();
     box.expandByPoint(new THREE.Vector3(0, 0, 0));
-    R.hand.fingers.forEach(function (f) { box.expandByPoint(v3(f.base)); });
+    R.hand.fingers.forEach(function (f) { box.expandByPoint(fingerBase(f)); });
     const size = box.getSize(new THREE.Vector3());
     const thin = 0.25 * phalanx;
     const m = new THREE.Mesh(new THREE.BoxBufferGeometry(1, 1, 1), palmMaterial);
     m.scale.set(Math.max(size.x, thin), Math.max(size.y, thin), Math.max(size.z, thin));
     box.getCenter(m.position);
     hand.add(m);
-    R.hand.fingers.forEach(function (f) { sphere(v3(f.base), 1.2 * radius, palmMaterial); });
+    R.hand.fingers.forEach(function (f) { sphere(fingerBase(f), 1.2 * radius, palmMaterial); });
   }
 
   function clearHand() {
@@ -185,7 +187,7 @@ constexpr const char* kPageScript = R"page((function () {
       if (fingers[name] && frame.joints[name])
         Array.prototype.push.apply(points, fingerPoints(fingers[name], frame.joints[name]));
     });
-    R.hand.fingers.forEach(function (f) { points.push(v3(f.base)); });
+    R.hand.fingers.forEach(function (f) { points.push(fingerBase(f)); });
     const M = poseMatrix(frame.object_pose);
     R.contacts.forEach(function (c) { points.push(v3(c.point).applyMatrix4(M)); });
     return points;
@@ -199,9 +201,8 @@ constexpr const char* kPageScript = R"page((function () {
       const index = R.hand.fingers.indexOf(f);
       const p = fingerPoints(f, frame.joints[name]);
       const material = fingerMaterials[index];
-      capsule(p[0], p[1], radius, material);
-      capsule(p[1], p[2], 0.9 * radius, material);
-      capsule(p[2], p[3], 0.8 * radius, material);
+      for (let k = 1; k < p.length; ++k)
+        capsule(p[k - 1], p[k], radius * (1 - 0.1 * Math.min(k - 1, 3)), material);
     });
     const M = poseMatrix(frame.object_pose);
     R.contacts.forEach(function (c) {
@@ -304,12 +305,12 @@ constexpr const char* kPageScript = R"page((function () {
     });
     contactFingers.forEach(function (n) {
       const colour = '#' + fingerMaterials[R.hand.fingers.indexOf(fingers[n])].color.getHexString();
-      for (let q = 0; q < 4; ++q) {
+      for (let q = 0; q < item.frames[0].joints[n].length; ++q) {
         const points = item.frames.map(function (f, k) {
           return x(k).toFixed(1) + ',' + y(f.joints[n][q] * degrees).toFixed(1);
         }).join(' ');
         add('polyline', {points: points, fill: 'none', stroke: colour, 'stroke-width': 1.5,
-                         'stroke-dasharray': ['', '6 2', '2 2', '8 2 2 2'][q]},
+                         'stroke-dasharray': ['', '6 2', '2 2', '8 2 2 2'][q % 4]},
             undefined).appendChild(document.createElementNS(ns, 'title')).textContent =
             n + ' phi' + (q + 1);
       }
@@ -347,7 +348,8 @@ constexpr const char* kPageScript = R"page((function () {
     const M = poseMatrix(frame.object_pose);
     let gap = 0;
     R.contacts.forEach(function (c) {
-      const tip = fingerPoints(fingers[c.finger], frame.joints[c.finger])[3];
+      const p = fingerPoints(fingers[c.finger], frame.joints[c.finger]);
+      const tip = p[p.length - 1];
       gap = Math.max(gap, tip.distanceTo(v3(c.point).applyMatrix4(M)));
     });
     text += '\nlargest fingertip-contact gap: ' + gap.toPrecision(6) +
@@ -467,11 +469,12 @@ class Checker {
         if (!x.is_number()) fail(where, "expected a 4x4 matrix of numbers");
     }
   }
-  // Joints {finger: [4 numbers]} for every finger of the grasp, and the object pose.
+  // Joints {finger: [one number per joint]} for every finger of the grasp, and the object pose.
   void configuration(const nlohmann::json& c, const std::string& where,
-                     const std::vector<std::string>& grasp_fingers) const {
+                     const std::vector<std::pair<std::string, std::size_t>>& grasp_fingers) const {
     const nlohmann::json& joints = member(c, where, "joints");
-    for (const auto& name : grasp_fingers) numbers(joints, field_path(where, "joints"), name, 4);
+    for (const auto& [name, count] : grasp_fingers)
+      numbers(joints, field_path(where, "joints"), name, count);
     pose(c, where);
   }
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
@@ -503,26 +506,33 @@ void check_viewer_input(const nlohmann::json& result, const std::string& file) {
   const nlohmann::json& hand = check.member(result, "", "hand");
   const nlohmann::json& hand_fingers = check.array(hand, "hand", "fingers");
   std::vector<std::string> known;
+  std::vector<std::size_t> joint_counts;
   for (std::size_t k = 0; k < hand_fingers.size(); ++k) {
     const std::string where = indexed("hand.fingers", k);
     const nlohmann::json& f = hand_fingers[k];
     check.string(f, where, "name");
-    for (const char* key : {"base", "abduction_axis", "zero_flexion_axis", "tip"})
-      check.numbers(f, where, key, 3);
-    check.numbers(f, where, "phalanges", 2);
+    check.numbers(f, where, "tip_point", 3);
+    const nlohmann::json& joints = check.array(f, where, "joints");
+    if (joints.empty()) check.fail(field_path(where, "joints"), "a finger needs a joint");
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      check.numbers(joints[j], indexed(field_path(where, "joints"), j), "point", 3);
+      check.numbers(joints[j], indexed(field_path(where, "joints"), j), "axis", 3);
+    }
     known.push_back(f["name"].get<std::string>());
+    joint_counts.push_back(joints.size());
   }
   const nlohmann::json& contacts = check.array(result, "", "contacts");
-  std::vector<std::string> grasp_fingers;
+  std::vector<std::pair<std::string, std::size_t>> grasp_fingers;
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const std::string where = indexed("contacts", k);
     check.string(contacts[k], where, "finger");
     check.numbers(contacts[k], where, "point", 3);
     check.numbers(contacts[k], where, "normal", 3);
     const std::string name = contacts[k]["finger"].get<std::string>();
-    if (std::find(known.begin(), known.end(), name) == known.end())
+    const auto at = std::find(known.begin(), known.end(), name);
+    if (at == known.end())
       check.fail(field_path(where, "finger"), "'" + name + "' is not a finger of 'hand'");
-    grasp_fingers.push_back(name);
+    grasp_fingers.emplace_back(name, joint_counts[static_cast<std::size_t>(at - known.begin())]);
   }
   const nlohmann::json& solutions = check.array(result, "", "solutions");
   for (std::size_t k = 0; k < solutions.size(); ++k)
