@@ -410,13 +410,16 @@ TEST_F(Cli, ViewRefusesBadInput) {
   };
   check(view(dir_ / "absent.json"), "absent.json", "cannot read");
   check(view(write("bad.json", "{\"hand\": [1, 2")), "bad.json", "malformed JSON");
-  const std::string finger =
-      "{\"name\": \"index\", \"base\": [0, 0, 0], \"abduction_axis\": [0, 0, 1],"
-      " \"zero_flexion_axis\": [1, 0, 0], \"phalanges\": [40, 30], \"tip\": [0, 10, 0]}";
+  // A finger as `grasp` writes it: its joints at the zero configuration and its contact point.
+  std::string finger = "{\"name\": \"index\", \"tip_point\": [0, 80, 0], \"joints\": [";
+  for (int j = 0; j < 4; ++j)
+    finger += std::string(j ? ", " : "") + "{\"point\": [0, " + std::to_string(20 * j) +
+              ", 0], \"axis\": [" + (j ? "1, 0, 0" : "0, 0, 1") + "]}";
+  finger += "]}";
   const std::string pose = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
   check(view(write("nohand.json", "{\"solutions\": []}")), "nohand.json", "field 'hand': missing");
   check(view(write("nobase.json", "{\"hand\": {\"fingers\": [{\"name\": \"index\"}]}}")),
-        "nobase.json", "field 'hand.fingers[0].base'");
+        "nobase.json", "field 'hand.fingers[0].tip_point'");
   check(view(write("nojoints.json", "{\"hand\": {\"fingers\": [" + finger +
                                         "]}, \"contacts\": [{\"finger\": \"index\", \"point\": "
                                         "[0,0,0], \"normal\": [0,0,1]}], \"solutions\": "

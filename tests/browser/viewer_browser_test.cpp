@@ -65,15 +65,30 @@ Picture read_png(const fs::path& path) {
 json planted_curve_result() {
   json fingers = json::array();
   const double x[3] = {-30, 0, 30};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
+    // The paper's finger in the result's form (grasp_json): the chain at phi = 0 (phalanges
+    // along r1 = z, flexion about r0 = x) and the paper's parameters.
+    json joints = json::array();
+    const double along[4] = {0, 0, 45, 75};
+    for (int j = 0; j < 4; ++j)
+      joints.push_back({{"name", "finger" + std::to_string(k) + "_phi" + std::to_string(j + 1)},
+                        {"point", {x[k], 0, along[j]}},
+                        {"axis", j == 0 ? json{0, 0, 1} : json{1, 0, 0}},
+                        {"limits", j == 0 ? json{-20, 20} : json{0, 90}}});
+    // The distal frame (r0, r1, r0 x r1) = (x, z, -y): the tip [0, 20, -8] lies at z + 20, y + 8.
     fingers.push_back({{"name", "finger" + std::to_string(k)},
-                       {"base", {x[k], 0, 0}},
-                       {"abduction_axis", {0, 0, 1}},
-                       {"zero_flexion_axis", {1, 0, 0}},
-                       {"phalanges", {45, 30}},
-                       {"tip", {0, 20, -8}},
-                       {"tip_normal", {0, 0, -1}},
-                       {"limits", {{-20, 20}, {0, 90}, {0, 90}, {0, 90}}}});
+                       {"joints", joints},
+                       {"tip_point", {x[k], 8, 95}},
+                       {"tip_normal", {0, 1, 0}},
+                       {"paper",
+                        {{"base", {x[k], 0, 0}},
+                         {"abduction_axis", {0, 0, 1}},
+                         {"zero_flexion_axis", {1, 0, 0}},
+                         {"phalanges", {45, 30}},
+                         {"tip", {0, 20, -8}},
+                         {"tip_normal", {0, 0, -1}},
+                         {"limits", {{-20, 20}, {0, 90}, {0, 90}, {0, 90}}}}}});
+  }
   json contacts = json::array();
   for (int k = 0; k < 3; ++k)
     contacts.push_back(

@@ -49,11 +49,15 @@ Box pose_box(const Problem& problem, Rng& rng, double width, double shift = 0) {
   return box;
 }
 
-bool holds(const Box& box, const std::vector<double>& point) {
-  if (box.is_empty()) return false;
+// The box holds the point; else says which variable does not.
+::testing::AssertionResult holds(const Box& box, const std::vector<double>& point) {
+  if (box.is_empty()) return ::testing::AssertionFailure() << "the box is empty";
   for (std::size_t i = 0; i < point.size(); ++i)
-    if (!box[i].contains(point[i])) return false;
-  return true;
+    if (!box[i].contains(point[i]))
+      return ::testing::AssertionFailure() << "variable " << i << " = " << point[i]
+                                           << " is outside [" << box[i].lo() << ", "
+                                           << box[i].hi() << "]";
+  return ::testing::AssertionSuccess();
 }
 
 TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {

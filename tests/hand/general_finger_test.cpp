@@ -63,7 +63,10 @@ Solved solve_planted(const HandModel& hand, const PlantedGrasp& p) {
   EXPECT_EQ(f.expected_dimension, 0);
   // The planted configuration satisfies every equation of the formulation.
   const std::vector<double> x = configuration_point(f, hand, p.configuration);
-  for (const auto& value : f.system.evaluate(x)) EXPECT_LT(value.magnitude(), 1e-12);
+  const std::vector<Interval> values = f.system.evaluate(x);
+  for (std::size_t c = 0; c < values.size(); ++c)
+    EXPECT_TRUE(f.system.constraints()[c].may_hold(values[c] + Interval(-1e-12, 1e-12)))
+        << "constraint " << c;
   SolverOptions options;
   options.threads = 2;
   options.time_limit = 300;

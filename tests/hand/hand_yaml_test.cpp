@@ -257,14 +257,14 @@ TEST(HandYaml, UnknownTopLevelKey) {
 }
 
 TEST(HandYaml, WrongTypes) {
-  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: here"), "fingers[0].paper->base",
+  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: here"), "fingers[0].base",
                     "expected a list of 3 numbers");
-  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20]"), "fingers[0].paper->base",
+  EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20]"), "fingers[0].base",
                     "got 2 items");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20, abc]"),
-                    "fingers[0].paper->base[2]", "expected a number, got 'abc'");
+                    "fingers[0].base[2]", "expected a number, got 'abc'");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, [20], 30]"),
-                    "fingers[0].paper->base[1]", "expected a number");
+                    "fingers[0].base[1]", "expected a number");
   EXPECT_HAND_ERROR(replace(kHand, "tip: [0, 20, 10]", "tip: {x: 0}"), "fingers[0].tip",
                     "expected a list of 3 numbers");
   EXPECT_HAND_ERROR(replace(kHand, "fingers:\n", "fingers: 3\nx:\n"), "fingers", "");
@@ -276,13 +276,13 @@ TEST(HandYaml, WrongTypes) {
 
 TEST(HandYaml, NonFinite) {
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, .nan, 30]"),
-                    "fingers[0].paper->base[1]", "finite");
+                    "fingers[0].base[1]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 20, .inf]"),
-                    "fingers[0].paper->base[2]", "finite");
+                    "fingers[0].base[2]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "[-15, 15], [90, 270]", "[-.inf, 15], [90, 270]"),
-                    "fingers[1].paper->limits[0][0]", "finite");
+                    "fingers[1].limits[0][0]", "finite");
   EXPECT_HAND_ERROR(replace(kHand, "base: [10, 20, 30]", "base: [10, 1e999, 30]"),
-                    "fingers[0].paper->base[1]", "");
+                    "fingers[0].base[1]", "");
   EXPECT_GRASP_ERROR(replace(kGrasp, "[1, 0, 0, 200]", "[1, 0, 0, -.inf]"), "object_in_world[1][3]",
                      "finite");
 }
@@ -326,7 +326,7 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
 
   // Large error: refused, with the norm.
   EXPECT_HAND_ERROR(replace(kHand, "abduction_axis: [1, 0, 0]", "abduction_axis: [1.01, 0, 0]"),
-                    "fingers[0].paper->abduction_axis", "norm is 1.01");
+                    "fingers[0].abduction_axis", "norm is 1.01");
   EXPECT_HAND_ERROR(replace(kHand, "tip_normal: [0, 0, 1]", "tip_normal: [0, 0, 0]"),
                     "fingers[0].tip_normal", "unit vector");
   EXPECT_GRASP_ERROR(replace(kGrasp, "normal: [1, 0, 0]", "normal: [2, 0, 0]"),
@@ -334,10 +334,10 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
   // Not orthogonal.
   EXPECT_HAND_ERROR(
       replace(kHand, "zero_flexion_axis: [0, 1, 0]", "zero_flexion_axis: [0.1, 0.99498744, 0]"),
-      "fingers[0].paper->zero_flexion_axis", "orthogonal");
+      "fingers[0].zero_flexion_axis", "orthogonal");
   EXPECT_HAND_ERROR(
       replace(kHand, "zero_flexion_axis: [0, -1, 0]", "zero_flexion_axis: [-1, 0, 0]"),
-      "fingers[1].paper->zero_flexion_axis", "orthogonal");
+      "fingers[1].zero_flexion_axis", "orthogonal");
 }
 
 TEST(HandYaml, Phalanges) {
@@ -354,22 +354,22 @@ TEST(HandYaml, Phalanges) {
 TEST(HandYaml, Limits) {
   const std::string index_limits = "[[-15, 15], [-90, 0], [0, 90], [0, 90]]";
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90]]"),
-                    "fingers[0].paper->limits", "four [lo, hi] pairs");
+                    "fingers[0].limits", "four [lo, hi] pairs");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90], [0, 90], [0, 1]]"),
-                    "fingers[0].paper->limits", "four [lo, hi] pairs");
+                    "fingers[0].limits", "four [lo, hi] pairs");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0, 3], [0, 90], [0, 90]]"),
-                    "fingers[0].paper->limits[1]", "a pair [lo, hi]");
+                    "fingers[0].limits[1]", "a pair [lo, hi]");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [90, 0], [0, 90]]"),
-                    "fingers[0].paper->limits[2]", "phi_3");
+                    "fingers[0].limits[2]", "phi_3");
   EXPECT_HAND_ERROR(replace(kHand, index_limits, "[[-15, 15], [-90, 0], [0, 90], [0, 361]]"),
-                    "fingers[0].paper->limits[3]", "full turn");
+                    "fingers[0].limits[3]", "full turn");
   // A full turn is allowed.
   EXPECT_NO_THROW(parse_hand_yaml(
       replace(kHand, index_limits, "[[-180, 180], [-90, 0], [0, 90], [0, 90]]"), "h.yaml"));
   std::string rad = replace(kHand, "angle: deg", "angle: rad");
   rad = replace(rad, index_limits, "[[-0.2, 0.2], [-1, 0], [0, 1], [0, 6.3]]");
   rad = replace(rad, "[90, 270]", "[1, 4]");
-  EXPECT_HAND_ERROR(rad, "fingers[0].paper->limits[3]", "full turn");
+  EXPECT_HAND_ERROR(rad, "fingers[0].limits[3]", "full turn");
 }
 
 TEST(HandYaml, FingerNames) {
@@ -452,10 +452,10 @@ TEST(HandYaml, CheckGraspAgainstHand) {
   g.contacts.pop_back();
   EXPECT_MESSAGE(check(g), "mygrasp.yaml: couplings[0].finger", "no contact");
   g = good;
-  g.couplings[0].second = 5;
+  g.couplings[0].second_joint = 5;
   EXPECT_MESSAGE(check(g), "mygrasp.yaml: couplings[0].joints", "1 to 4");
   g = good;
-  g.couplings[0].second = g.couplings[0].first;
+  g.couplings[0].second_joint = g.couplings[0].first_joint;
   EXPECT_MESSAGE(check(g), "mygrasp.yaml: couplings[0].joints", "two different joints");
   // A parsed grasp naming a finger the hand lacks.
   const Grasp ring =

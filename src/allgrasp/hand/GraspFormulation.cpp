@@ -400,6 +400,25 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   return f;
 }
 
+namespace {
+
+// The paper's forward kinematics (paper eqs. 1-2, design.md section 2): r2 is r0 turned about r1
+// by phi_1, p2 is r1 turned about r2 by phi_2, p3 and p4 turn on about r2 by phi_3 and phi_4;
+// the contact point is q1 + l2 p2 + l3 p3 + (r2, p4, r2 x p4) q^.
+Eigen::Vector3d paper_contact(const PaperFinger& m, const std::vector<double>& phi) {
+  auto turn = [](const Eigen::Vector3d& v, const Eigen::Vector3d& axis, double angle) {
+    return Eigen::AngleAxisd(angle, axis.normalized()) * v;
+  };
+  const Eigen::Vector3d r2 = turn(m.zero_flexion_axis, m.abduction_axis, phi[0]);
+  const Eigen::Vector3d p2 = turn(m.abduction_axis, r2, phi[1]);
+  const Eigen::Vector3d p3 = turn(p2, r2, phi[2]), p4 = turn(p3, r2, phi[3]);
+  Eigen::Matrix3d distal;
+  distal << r2, p4, r2.cross(p4);
+  return m.base + m.proximal * p2 + m.middle * p3 + distal * m.tip;
+}
+
+}  // namespace
+
 std::vector<double> configuration_point(const GraspFormulation& f, const HandModel& hand,
                                         const HandConfiguration& configuration) {
   std::vector<double> x(f.system.size(), 0.0);
@@ -436,9 +455,13 @@ std::vector<double> configuration_point(const GraspFormulation& f, const HandMod
           s * (m.proximal * std::sin(phi[1]) + m.middle * b3 + m.tip.y() * b4 + m.tip.z() * a4);
       x[v.normal_lever] = m.tip_normal.y() * b4 + m.tip_normal.z() * a4;
     }
-    x[v.normal_scale] = 1.0;
+    // N = lambda v with |N| = |m^| and |v| = |n^|: 1 up to the rounding of the unit vectors.
+    x[v.normal_scale] = finger.paper ? 1.0 : finger.tip_normal.norm() / f.object_normals[j].norm();
     const Eigen::Vector3d opposed = -(O * f.object_normals[j]);
-    const Eigen::Vector3d tip = finger_contact(finger, phi).point / f.length_scale;
+    // The paper's finger by the paper's kinematics, the terms its equations have.
+    const Eigen::Vector3d tip =
+        (finger.paper ? paper_contact(*finger.paper, phi) : finger_contact(finger, phi).point) /
+        f.length_scale;
     for (int k = 0; k < 3; ++k) {
       x[v.opposed_normal[k]] = opposed[k];
       x[v.fingertip[k]] = tip[k];

@@ -86,7 +86,7 @@ Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& con
     const FingerModel& m = hand.fingers[j];
     const FingertipContact tip = finger_contact(m, configuration.joints[j]);
     grasp.contacts.push_back({m.name, rotation.transpose() * (tip.point - origin),
-                              -(rotation.transpose() * tip.normal)});
+                              -(rotation.transpose() * tip.normal).normalized()});
   }
   return grasp;
 }

@@ -209,6 +209,10 @@ class Reader {
                            std::to_string(coupling.second_joint) + "]");
       } else {
         expect_size(joints, 2, jfield, "two joint names [a, b] (or give 'finger' and numbers)");
+        int numbered = 0;
+        if (joints[0].IsScalar() && YAML::convert<int>::decode(joints[0], numbered))
+          fail(join(field, "finger"), "missing required field 'finger' (joints given by number "
+                                      "are numbers within a finger)");
         coupling.first = text(joints[0], index(jfield, 0));
         coupling.second = text(joints[1], index(jfield, 1));
         if (coupling.first == coupling.second)
@@ -309,12 +313,13 @@ void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& h
         r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" +
                                             hand_name + "' (fingers: " + names + ")");
       const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
-      for (int j : {c.first_joint, c.second_joint})
+      for (std::size_t k = 0; k < 2; ++k) {
+        const int j = k == 0 ? c.first_joint : c.second_joint;
         if (j < 1 || j > finger.joint_count())
-          r.fail(join(c.field, "joints"), "joint numbers of finger '" + finger.name +
-                                              "' run from 1 to " +
-                                              std::to_string(finger.joint_count()) + ", got " +
-                                              std::to_string(j));
+          r.fail(index(join(c.field, "joints"), k),
+                 "joint numbers of finger '" + finger.name + "' run from 1 to " +
+                     std::to_string(finger.joint_count()) + ", got " + std::to_string(j));
+      }
       c.first = finger.joints[static_cast<std::size_t>(c.first_joint - 1)].name;
       c.second = finger.joints[static_cast<std::size_t>(c.second_joint - 1)].name;
       c.finger.clear();
@@ -323,6 +328,9 @@ void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& h
       if (!hand.find_joint(*joint).found())
         r.fail(join(c.field, "joints"),
                "no joint named '" + *joint + "' in hand '" + hand_name + "'");
+    if (c.first == c.second)
+      r.fail(join(c.field, "joints"), "a coupling joins two different joints, got '" + c.first +
+                                          "' twice");
   }
 }
 
@@ -471,6 +479,16 @@ void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand) {
     for (std::size_t k = 0; k < i; ++k)
       if (grasp.contacts[k].finger == finger)
         r.fail(field, "finger '" + finger + "' already has a contact at " + index("contacts", k));
+  }
+  for (const Coupling& c : grasp.couplings) {
+    if (c.finger.empty()) continue;
+    if (hand.find(c.finger) < 0)
+      r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
+                                          "' (fingers: " + names + ")");
+    bool used = false;
+    for (const auto& contact : grasp.contacts) used = used || contact.finger == c.finger;
+    if (!used)
+      r.fail(join(c.field, "finger"), "finger '" + c.finger + "' has no contact in this grasp");
   }
   std::vector<Coupling> couplings = grasp.couplings;
   resolve_coupling_names(couplings, hand, grasp.file);
