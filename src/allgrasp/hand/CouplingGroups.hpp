@@ -53,7 +53,8 @@ class CouplingGroups {
     // theta_rb = b.ratio (theta_b - b.offset) (b.ratio = +-1), theta_b in terms of root a.
     const double m = b.ratio * ratio * a.ratio;
     const double o = b.ratio * (ratio * a.offset + offset - b.offset);
-    const bool a_first = std::pair(a.root_finger, a.root_joint) < std::pair(b.root_finger, b.root_joint);
+    const bool a_first =
+        std::pair(a.root_finger, a.root_joint) < std::pair(b.root_finger, b.root_joint);
     if (a_first) {
       ties_[b.root_finger][b.root_joint] = {a.root_finger, a.root_joint, m, o};
     } else {

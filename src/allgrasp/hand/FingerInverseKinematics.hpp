@@ -41,7 +41,7 @@ class FingerInverseKinematics : public Contractor {
   using Vector = std::array<Interval, 3>;
   struct Finger {
     FingerVariables variables;
-    bool paper = false;  // the paper's finger, with the closed form below; else pose only
+    bool paper = false;         // the paper's finger, with the closed form below; else pose only
     Eigen::Vector3d r0, r1, e;  // zero-flexion axis, abduction axis, e = r0 x r1
     Vector base;                // q1, scaled
     Interval proximal, middle;  // l2, l3, scaled

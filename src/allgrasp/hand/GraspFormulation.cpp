@@ -80,10 +80,9 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
   auto turn_constant = [&](const Eigen::Vector3d& u, const std::array<Interval, 3>& w,
                            const Polynomial& A, const Polynomial& B) {
     const Interval along = Interval(u.x()) * w[0] + Interval(u.y()) * w[1] + Interval(u.z()) * w[2];
-    const std::array<Interval, 3> across = {
-        Interval(u.y()) * w[2] - Interval(u.z()) * w[1],
-        Interval(u.z()) * w[0] - Interval(u.x()) * w[2],
-        Interval(u.x()) * w[1] - Interval(u.y()) * w[0]};
+    const std::array<Interval, 3> across = {Interval(u.y()) * w[2] - Interval(u.z()) * w[1],
+                                            Interval(u.z()) * w[0] - Interval(u.x()) * w[2],
+                                            Interval(u.x()) * w[1] - Interval(u.y()) * w[0]};
     Vector r;
     for (int k = 0; k < 3; ++k)
       r[k] = constant(along * Interval(u[k])) + constant(w[k] - along * Interval(u[k])) * A +
@@ -137,18 +136,18 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
     const auto point_at = [&](int l) {
       return scaled_point(finger.joints[static_cast<std::size_t>(l)].point);
     };
-    Vector point = constant_vector(finger.joints[static_cast<std::size_t>(first)].point,
-                                   inverse_scale);
+    Vector point =
+        constant_vector(finger.joints[static_cast<std::size_t>(first)].point, inverse_scale);
     for (int l = first; l < last; ++l) {
       const auto a = point_at(l), b = point_at(l + 1);
       point = point + turn_constant(u, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, A[l], B[l]);
     }
     const auto o = point_at(last);
     if (rigid) {
-      point = point + turn_constant(u,
-                                    {point_constant[0] - o[0], point_constant[1] - o[1],
-                                     point_constant[2] - o[2]},
-                                    A[last], B[last]);
+      point = point +
+              turn_constant(
+                  u, {point_constant[0] - o[0], point_constant[1] - o[1], point_constant[2] - o[2]},
+                  A[last], B[last]);
       out.normal = turn_constant(u, normal_constant, A[last], B[last]);
     } else {
       Vector relative;
@@ -272,7 +271,8 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
                            Interval(-1.0, 1.0));
       v.sine[i] = define(m.name + "_s" + k, constant(so) * c + constant(ratio * co) * s,
                          Interval(-1.0, 1.0));
-      add_arc_limits(system, v.cosine[i], v.sine[i], m.paper ? m.paper->limits[i] : m.joints[i].limits);
+      add_arc_limits(system, v.cosine[i], v.sine[i],
+                     m.paper ? m.paper->limits[i] : m.joints[i].limits);
     }
   }
   f.expected_dimension = freedoms - coupled + 6 - 5 * static_cast<int>(grasp.contacts.size());
@@ -352,7 +352,8 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
                        scaled(constant(tx), r2));
       // Opposed outward normals: N = (r2, p4, t4) m^ = lambda v, v = -(o1, o2, o3) n^.
       const Eigen::Vector3d& mh = m.tip_normal;
-      const Polynomial normal_r1 = constant(Interval(mh.y())) * a4 - constant(Interval(mh.z())) * b4;
+      const Polynomial normal_r1 =
+          constant(Interval(mh.y())) * a4 - constant(Interval(mh.z())) * b4;
       const Polynomial normal_w = constant(Interval(mh.y())) * b4 + constant(Interval(mh.z())) * a4;
       auto [normal_lever, normal_offset] =
           lever(scaled(normal_r1, constant_vector(r1)), normal_w, n + "_K");

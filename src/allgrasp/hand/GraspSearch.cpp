@@ -22,8 +22,7 @@ std::vector<AngleVariable> grasp_angles(const HandModel& hand,
       // A joint coupled with a ratio or offset has auxiliary variables: not an LP objective.
       if (formulation.system.variable(v.cosine[i]).role != VariableRole::kOriginal) continue;
       angles.push_back({m.name + " joint " + std::to_string(i + 1),
-                        m.paper ? m.paper->limits[i] : m.joints[i].limits, v.cosine[i],
-                        v.sine[i]});
+                        m.paper ? m.paper->limits[i] : m.joints[i].limits, v.cosine[i], v.sine[i]});
     }
   }
   return angles;

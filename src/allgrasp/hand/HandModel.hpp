@@ -68,6 +68,14 @@ struct FingerModel {
 // (r0, r1, r0 x r1) at the last of them. Joint names are `name`_phi1 .. _phi4.
 FingerModel paper_finger_model(const std::string& name, const PaperFinger& paper);
 
+// The paper's parameters of a chain that has the paper's structure with the same angles: four
+// joints, the last three axes parallel (same direction) and orthogonal to the first, the first
+// two axis lines meeting (the base), and every phalanx along the abduction axis at the zero
+// configuration (so phi_i = theta_i). Within `tolerance` (radians, and metres relative to the
+// finger's length); none otherwise.
+std::optional<PaperFinger> paper_finger_of_chain(const FingerModel& finger,
+                                                 double tolerance = 1e-9);
+
 // theta_second = ratio * theta_first + offset, joints by name (design.md section 4). A file may
 // also number the joints of one finger ({finger, joints: [a, b]}, 1-based, in chain order):
 // then `finger`, `first_joint` and `second_joint` hold them until resolve_coupling_names

@@ -23,7 +23,7 @@ Eigen::Matrix3d rotation_exponential(const Eigen::Vector3d& w) {
 }
 
 struct FingerPose {
-  Eigen::Vector3d tip, normal;  // contact point and outward normal of the fingertip
+  Eigen::Vector3d tip, normal;               // contact point and outward normal of the fingertip
   std::vector<Eigen::Vector3d> axis, pivot;  // each joint's axis and a point on it, now
 };
 

@@ -147,7 +147,10 @@ void write_hand_yaml(const HandModel& hand, const std::string& path) {
 }
 
 Coupling paper_coupling(const std::string& finger, int first, int second) {
-  return {finger + "_phi" + std::to_string(first), finger + "_phi" + std::to_string(second), 1, 0};
+  Coupling c;
+  c.first = finger + "_phi" + std::to_string(first);
+  c.second = finger + "_phi" + std::to_string(second);
+  return c;
 }
 
 void write_grasp_yaml(const Grasp& grasp, const std::string& hand_path, const std::string& path) {

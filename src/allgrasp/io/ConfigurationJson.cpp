@@ -10,7 +10,8 @@ HandConfiguration configuration_from_json(const nlohmann::json& joints, const nl
   HandConfiguration c;
   for (const Contact& contact : grasp.contacts) {
     std::vector<double> phi;
-    for (const auto& angle : joints.at(contact.finger)) phi.push_back(angle.get<double>() * radians);
+    for (const auto& angle : joints.at(contact.finger))
+      phi.push_back(angle.get<double>() * radians);
     c.joints.push_back(phi);
   }
   for (int row = 0; row < 3; ++row)

@@ -22,11 +22,11 @@ nlohmann::json hand_json(const HandModel& hand, double length_unit, double angle
   for (const FingerModel& m : hand.fingers) {
     nlohmann::json joints = nlohmann::json::array();
     for (const FingerJoint& joint : m.joints)
-      joints.push_back({{"name", joint.name},
-                        {"point", vector_json(joint.point, length_unit)},
-                        {"axis", vector_json(joint.axis, 1)},
-                        {"limits",
-                         {joint.limits.lo() / angle_unit, joint.limits.hi() / angle_unit}}});
+      joints.push_back(
+          {{"name", joint.name},
+           {"point", vector_json(joint.point, length_unit)},
+           {"axis", vector_json(joint.axis, 1)},
+           {"limits", {joint.limits.lo() / angle_unit, joint.limits.hi() / angle_unit}}});
     nlohmann::json finger = {{"name", m.name},
                              {"joints", joints},
                              {"tip_point", vector_json(m.tip_frame * m.tip, length_unit)},
@@ -108,9 +108,9 @@ nlohmann::json component_extent(const HandModel& hand, const GraspFormulation& f
       const Interval& limits = m.joints[q].limits;
       Interval range = Interval::empty();
       for (int b : component.boxes)
-        range = hull(range, angle_in_domain(angle_enclosure(box(b)[v.cosine[q]], box(b)[v.sine[q]],
-                                                            limits),
-                                            limits));
+        range = hull(
+            range, angle_in_domain(angle_enclosure(box(b)[v.cosine[q]], box(b)[v.sine[q]], limits),
+                                   limits));
       ranges.push_back({range.lo() / angle_unit, range.hi() / angle_unit});
     }
     joints[m.name] = ranges;

@@ -31,13 +31,12 @@ std::string hand_summary(const HandModel& hand) {
   for (const FingerModel& f : hand.fingers) {
     out << "finger " << f.name << ": " << f.joint_count() << " revolute joint"
         << (f.joint_count() == 1 ? "" : "s") << ", "
-        << (f.paper ? "the paper's finger (abduction, three parallel flexions)"
-                    : "a general chain")
+        << (f.paper ? "the paper's finger (abduction, three parallel flexions)" : "a general chain")
         << "\n";
     for (const FingerJoint& j : f.joints)
       out << "  " << j.name << "  limits [" << number(j.limits.lo() / angle) << ", "
-          << number(j.limits.hi() / angle) << "]  axis " << vector_text(j.axis, 1.0)
-          << "  through " << vector_text(j.point, length) << "\n";
+          << number(j.limits.hi() / angle) << "]  axis " << vector_text(j.axis, 1.0) << "  through "
+          << vector_text(j.point, length) << "\n";
     out << "  contact point " << vector_text(f.tip_frame * f.tip, length) << "  normal "
         << vector_text(f.tip_frame.linear() * f.tip_normal, 1.0) << "\n";
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "allgrasp/io/RobotDescriptionFile.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
@@ -135,7 +136,9 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(field, "expected a joint number 1..4, got " + describe(n));
     }
-    if (j < 1 || j > 7) fail(field, "joint numbers run from 1 to 4 (7 on a general finger), got " + std::to_string(j));
+    if (j < 1 || j > 7)
+      fail(field,
+           "joint numbers run from 1 to 4 (7 on a general finger), got " + std::to_string(j));
     return j;
   }
 
@@ -211,8 +214,9 @@ class Reader {
         expect_size(joints, 2, jfield, "two joint names [a, b] (or give 'finger' and numbers)");
         int numbered = 0;
         if (joints[0].IsScalar() && YAML::convert<int>::decode(joints[0], numbered))
-          fail(join(field, "finger"), "missing required field 'finger' (joints given by number "
-                                      "are numbers within a finger)");
+          fail(join(field, "finger"),
+               "missing required field 'finger' (joints given by number "
+               "are numbers within a finger)");
         coupling.first = text(joints[0], index(jfield, 0));
         coupling.second = text(joints[1], index(jfield, 1));
         if (coupling.first == coupling.second)
@@ -310,8 +314,8 @@ void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& h
     if (!c.finger.empty()) {
       const int f = hand.find(c.finger);
       if (f < 0)
-        r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" +
-                                            hand_name + "' (fingers: " + names + ")");
+        r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
+                                            "' (fingers: " + names + ")");
       const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
       for (std::size_t k = 0; k < 2; ++k) {
         const int j = k == 0 ? c.first_joint : c.second_joint;
@@ -329,16 +333,97 @@ void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& h
         r.fail(join(c.field, "joints"),
                "no joint named '" + *joint + "' in hand '" + hand_name + "'");
     if (c.first == c.second)
-      r.fail(join(c.field, "joints"), "a coupling joins two different joints, got '" + c.first +
-                                          "' twice");
+      r.fail(join(c.field, "joints"),
+             "a coupling joins two different joints, got '" + c.first + "' twice");
   }
 }
 
 namespace {
 
+// A hand from a robot description (design.md section 4): the description file, the palm link
+// and per finger its tip link, contact point and normal in that link's frame. Each finger's
+// joints are the revolute joints on the path palm -> tip link; mimic joints become couplings.
+HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const std::string& file) {
+  r.check_keys(root, "", {"name", "units", "description", "palm", "fingers", "couplings"});
+  HandModel hand;
+  hand.file = file;
+  hand.units = r.units(root);
+  const double m = hand.units.metres_per_length();
+  const std::filesystem::path relative = r.text(r.required(root, "description", ""), "description");
+  hand.description = (std::filesystem::path(file).parent_path() / relative).string();
+  const RobotDescription description = read_robot_description(hand.description);
+  hand.name = root["name"].IsDefined() ? r.text(root["name"], "name") : description.name;
+  const std::string palm = r.text(r.required(root, "palm", ""), "palm");
+  const YAML::Node fingers = r.required(root, "fingers", "");
+  r.expect_list(fingers, "fingers");
+  if (fingers.size() == 0) r.fail("fingers", "a hand needs at least one finger");
+  for (std::size_t i = 0; i < fingers.size(); ++i) {
+    const std::string field = index("fingers", i);
+    const YAML::Node f = fingers[i];
+    r.expect_map(f, field);
+    r.check_keys(f, field, {"name", "tip_link", "tip", "tip_normal"});
+    FingerModel finger;
+    finger.name = r.text(r.required(f, "name", field), join(field, "name"));
+    if (hand.find(finger.name) >= 0)
+      r.fail(join(field, "name"), "finger name '" + finger.name + "' is already used");
+    const std::string tip_link = r.text(r.required(f, "tip_link", field), join(field, "tip_link"));
+    const DescriptionChain chain = chain_between(description, palm, tip_link);
+    if (chain.joints.empty())
+      r.fail(join(field, "tip_link"), "no revolute joint between '" + palm + "' and '" + tip_link +
+                                          "' in " + hand.description);
+    if (chain.joints.size() > 7)
+      r.fail(join(field, "tip_link"), "a finger has at most 7 joints, the path to '" + tip_link +
+                                          "' has " + std::to_string(chain.joints.size()));
+    for (const ChainJoint& joint : chain.joints) {
+      if (hand.find_joint(joint.name).found())
+        r.fail(join(field, "tip_link"), "joint '" + joint.name + "' is on two fingers' paths");
+      // An unlimited joint takes every position within one turn.
+      const Interval limits = joint.limits.is_bounded() && joint.limits.width() <= 2 * M_PI
+                                  ? joint.limits
+                                  : Interval(-M_PI, M_PI);
+      finger.joints.push_back({joint.name, joint.point, joint.axis.normalized(), limits});
+      if (joint.mimic) {
+        const Mimic& mimic = *joint.mimic;
+        const std::string where = description_where(description, joint.line);
+        if (mimic.joint.empty())
+          throw InputError(where, "joint '" + joint.name +
+                                      "' is locked (an equality without a second joint): not "
+                                      "supported on a finger");
+        if (mimic.multiplier != 1 && mimic.multiplier != -1)
+          throw InputError(where, "joint '" + joint.name + "' follows '" + mimic.joint +
+                                      "' with multiplier " + format(mimic.multiplier) +
+                                      ": only 1 and -1 are exact in the formulation");
+        Coupling coupling;
+        coupling.first = mimic.joint;
+        coupling.second = joint.name;
+        coupling.ratio = mimic.multiplier;
+        coupling.offset = mimic.offset;
+        coupling.field = "description " + joint.name;
+        hand.couplings.push_back(coupling);
+      }
+    }
+    finger.tip_frame = chain.tip_frame;
+    finger.tip = m * r.vector3(r.required(f, "tip", field), join(field, "tip"));
+    finger.tip_normal = r.unit(r.required(f, "tip_normal", field), join(field, "tip_normal"));
+    finger.paper = paper_finger_of_chain(finger);
+    hand.fingers.push_back(std::move(finger));
+  }
+  // A mimic joint whose leader is on no finger moves with a joint the hand does not model: it
+  // is left free (a superset of the configurations, never fewer).
+  std::vector<Coupling> couplings;
+  for (const Coupling& c : hand.couplings)
+    if (hand.find_joint(c.first).found()) couplings.push_back(c);
+  hand.couplings = couplings;
+  std::vector<Coupling> extra = r.couplings(root, hand.units);
+  resolve_coupling_names(extra, hand, file);
+  hand.couplings.insert(hand.couplings.end(), extra.begin(), extra.end());
+  return hand;
+}
+
 HandModel parse_hand(const std::string& text, const std::string& file) {
   const Reader r(file);
   const YAML::Node root = r.load(text);
+  if (root["description"].IsDefined()) return parse_description_hand(r, root, file);
   r.check_keys(root, "", {"name", "units", "fingers", "couplings"});
   HandModel hand;
   hand.file = file;
@@ -499,10 +584,9 @@ void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand) {
       for (const auto& contact : grasp.contacts)
         used = used || contact.finger == hand.fingers[static_cast<std::size_t>(at.finger)].name;
       if (!used)
-        r.fail(join(c.field, "joints"),
-               "joint '" + *joint + "' is on finger '" +
-                   hand.fingers[static_cast<std::size_t>(at.finger)].name +
-                   "', which has no contact in this grasp");
+        r.fail(join(c.field, "joints"), "joint '" + *joint + "' is on finger '" +
+                                            hand.fingers[static_cast<std::size_t>(at.finger)].name +
+                                            "', which has no contact in this grasp");
     }
   }
 }
