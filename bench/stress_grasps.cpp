@@ -39,10 +39,15 @@ GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose) {
   for (long trial = 0; trial < count; ++trial) {
     HandModel hand = random_ma1_like_hand(rng);
     // phi_2 = phi_3 = phi_4 needs flexion ranges that overlap.
-    for (auto& finger : hand.fingers)
-      finger.limits[1] = finger.limits[2] = finger.limits[3] = Interval(0.0, 1.2);
-    const PlantedGrasp p = plant_grasp(
-        hand, rng, 2, {{"ring", 2, 3}, {"ring", 3, 4}, {"middle", 2, 3}, {"middle", 3, 4}});
+    for (auto& finger : hand.fingers) {
+      PaperFinger paper = *finger.paper;
+      paper.limits[1] = paper.limits[2] = paper.limits[3] = Interval(0.0, 1.2);
+      finger = paper_finger_model(finger.name, paper);
+    }
+    const PlantedGrasp p =
+        plant_grasp(hand, rng, 2,
+                    {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4),
+                     paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     const LiftedSystem lifted = lift(to_normal_form(f.system));
     SolverOptions options;
