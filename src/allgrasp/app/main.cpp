@@ -17,6 +17,7 @@
 #include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/GraspOfConfiguration.hpp"
 #include "allgrasp/io/HandSummary.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
@@ -152,11 +153,9 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
   SolverOptions options = base;
-  // No LPs on a cosine its sine fixes over the box's arc of the angle (or the reverse): IBEX's
-  // Directkin.bch (two angles over [-pi/2, pi/2]), one thread, two runs each way alternating,
-  // 55.8 and 52.3 s against 68.7 and 61.7 s (1 061 boxes against 981) when judged once over
-  // the domain; box by box Kin1.bch (six angles over a full turn, where the domain allows
-  // neither) 0.19 and 0.20 s against 0.31 and 0.31 s (31 boxes, 833 LPs against 1 388).
+  // No LPs on a cosine its sine fixes over the box's arc of the angle (or the reverse), judged
+  // box by box: propagation bounds it from the other (docs/benchmarks.md, "Trigonometric LPs
+  // left out").
   if (!setup.all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.progress = print_progress;
@@ -341,6 +340,14 @@ int main(int argc, char** argv) {
   std::string hand_summary_file;
   hand_cmd->add_option("hand", hand_summary_file, "the hand (YAML)")->required();
 
+  auto* plant_cmd = app.add_subcommand(
+      "plant", "print the grasp a hand configuration realises (contacts by forward kinematics)");
+  std::string plant_hand, plant_configuration;
+  plant_cmd->add_option("hand", plant_hand, "the hand (YAML)")->required();
+  plant_cmd->add_option("configuration", plant_configuration,
+                        "joint_positions and object_pose (JSON)")
+      ->required();
+
   auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");
   SolverOptions grasp_options;
   grasp_options.threads = cores;
@@ -424,6 +431,20 @@ int main(int argc, char** argv) {
     }
     if (*hand_cmd) {
       std::cout << hand_summary(read_hand_yaml(hand_summary_file));
+      return 0;
+    }
+    if (*plant_cmd) {
+      const HandModel hand = read_hand_yaml(plant_hand);
+      std::ifstream in(plant_configuration);
+      if (!in) throw InputError(plant_configuration, "cannot open the file");
+      nlohmann::json configuration;
+      try {
+        configuration = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(plant_configuration, std::string("malformed JSON: ") + e.what());
+      }
+      std::cout << grasp_of_configuration_yaml(hand, plant_hand, configuration,
+                                               plant_configuration);
       return 0;
     }
     if (*grasp_cmd)

@@ -1,0 +1,103 @@
+#include "allgrasp/io/GraspOfConfiguration.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "allgrasp/system/InputError.hpp"
+
+namespace allgrasp {
+
+namespace {
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
+}
+
+}  // namespace
+
+std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string& hand_path,
+                                        const nlohmann::json& c, const std::string& file) {
+  auto fail = [&](const std::string& field, const std::string& what) -> void {
+    throw InputError(file + ": " + field, what);
+  };
+  if (!c.is_object()) throw InputError(file, "expected a JSON object");
+  Units units = hand.units;
+  if (c.contains("units")) {
+    const auto& u = c["units"];
+    if (!u.is_object()) fail("units", "expected {length, angle}");
+    units.length = u.value("length", units.length);
+    units.angle = u.value("angle", units.angle);
+    if (units.length != "m" && units.length != "mm") fail("units.length", "expected m or mm");
+    if (units.angle != "rad" && units.angle != "deg") fail("units.angle", "expected rad or deg");
+  }
+  const double metres = units.metres_per_length(), radians = units.radians_per_angle();
+  if (!c.contains("joint_positions") || !c["joint_positions"].is_object())
+    fail("joint_positions", "missing: expected {joint name: angle}");
+  const auto& positions = c["joint_positions"];
+  for (const auto& [name, value] : positions.items()) {
+    if (!hand.find_joint(name).found())
+      fail("joint_positions." + name, "no joint named '" + name + "' in hand '" + hand.name + "'");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      fail("joint_positions." + name, "expected a finite number");
+  }
+  if (!c.contains("object_pose") || !c["object_pose"].is_array() || c["object_pose"].size() != 4)
+    fail("object_pose", "expected a 4x4 matrix (rows)");
+  Eigen::Matrix4d pose;
+  for (int r = 0; r < 4; ++r) {
+    const auto& row = c["object_pose"][r];
+    if (!row.is_array() || row.size() != 4)
+      fail("object_pose[" + std::to_string(r) + "]", "expected a row of 4 numbers");
+    for (int k = 0; k < 4; ++k) {
+      if (!row[k].is_number()) fail("object_pose[" + std::to_string(r) + "]", "expected numbers");
+      pose(r, k) = row[k].get<double>() * (k == 3 && r < 3 ? metres : 1.0);
+    }
+  }
+  const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
+  if (!((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <
+        1e-9) ||
+      rotation.determinant() < 0)
+    fail("object_pose", "the rotation part is not a rotation");
+  const Eigen::Vector3d origin = pose.topRightCorner<3, 1>();
+
+  std::string text = "# Contacts made by forward kinematics from a known configuration (allgrasp "
+                     "plant).\nhand: \"" +
+                     hand_path + "\"\nunits: {length: " + units.length + ", angle: " +
+                     units.angle + "}\ncontacts:\n";
+  int fingers = 0;
+  for (const FingerModel& f : hand.fingers) {
+    std::vector<double> theta;
+    for (const FingerJoint& j : f.joints)
+      if (positions.contains(j.name)) theta.push_back(positions[j.name].get<double>() * radians);
+    if (theta.empty()) continue;
+    if (theta.size() != f.joints.size())
+      fail("joint_positions", "finger '" + f.name + "' has some of its joints only");
+    const FingertipContact tip = finger_contact(f, theta);
+    const Eigen::Vector3d point = rotation.transpose() * (tip.point - origin) / metres;
+    const Eigen::Vector3d normal = -(rotation.transpose() * tip.normal).normalized();
+    text += "  - {finger: " + f.name + ", point: " + vector_text(point) +
+            ", normal: " + vector_text(normal) + "}\n";
+    ++fingers;
+  }
+  if (fingers == 0) fail("joint_positions", "no finger has its joints given");
+  if (c.contains("couplings")) {
+    const auto& list = c["couplings"];
+    if (!list.is_array()) fail("couplings", "expected a list of [joint a, joint b]");
+    if (!list.empty()) text += "couplings:\n";
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const auto& pair = list[k];
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+        fail("couplings[" + std::to_string(k) + "]", "expected [joint a, joint b]");
+      text += "  - {joints: [\"" + pair[0].get<std::string>() + "\", \"" +
+              pair[1].get<std::string>() + "\"]}\n";
+    }
+  }
+  return text;
+}
+
+}  // namespace allgrasp
