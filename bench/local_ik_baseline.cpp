@@ -88,7 +88,8 @@ CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_l
   for (HandConfiguration& configuration : all)
     for (std::size_t j = 0; j < c.grasp.contacts.size(); ++j)
       for (int i = 0; i < 4; ++i) {
-        const Interval& limit = c.hand.fingers[c.hand.find(c.grasp.contacts[j].finger)].joints[i].limits;
+        const Interval& limit =
+            c.hand.fingers[c.hand.find(c.grasp.contacts[j].finger)].joints[i].limits;
         double& phi = configuration.joints[j][i];
         while (phi < limit.lo()) phi += 2 * M_PI;
         while (phi - 2 * M_PI >= limit.lo()) phi -= 2 * M_PI;
@@ -144,7 +145,8 @@ Case ma1_case(const fs::path& folder) {
 }
 
 Case planted_case(int index, std::mt19937_64& rng, const fs::path& work) {
-  const std::vector<Coupling> couplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
+  const std::vector<Coupling> couplings = {paper_coupling("ring", 3, 4),
+                                           paper_coupling("middle", 3, 4)};
   const PlantedGrasp p = plant_grasp(random_ma1_like_hand(rng), rng, 4, couplings);
   Case c;
   c.name = "planted-" + std::to_string(index);

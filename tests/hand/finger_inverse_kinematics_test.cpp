@@ -54,9 +54,9 @@ Box pose_box(const Problem& problem, Rng& rng, double width, double shift = 0) {
   if (box.is_empty()) return ::testing::AssertionFailure() << "the box is empty";
   for (std::size_t i = 0; i < point.size(); ++i)
     if (!box[i].contains(point[i]))
-      return ::testing::AssertionFailure() << "variable " << i << " = " << point[i]
-                                           << " is outside [" << box[i].lo() << ", "
-                                           << box[i].hi() << "]";
+      return ::testing::AssertionFailure()
+             << "variable " << i << " = " << point[i] << " is outside [" << box[i].lo() << ", "
+             << box[i].hi() << "]";
   return ::testing::AssertionSuccess();
 }
 
@@ -91,7 +91,8 @@ TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
 
 TEST(FingerInverseKinematics, NarrowPoseGivesTheJoints) {
   Rng rng(99);
-  const Problem problem = planted_problem(rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
+  const Problem problem =
+      planted_problem(rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
   FingerInverseKinematics contractor(problem.planted.hand, problem.planted.grasp,
                                      problem.formulation);
   Box box = pose_box(problem, rng, 1e-9);

@@ -104,8 +104,9 @@ TEST(GraspSearchOptions, PropagationBoundsALeftOutCosineFromItsSine) {
 TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
   Rng rng(3);
   const HandModel hand = random_ma1_like_hand(rng);
-  const PlantedGrasp p =
-      plant_grasp(hand, rng, 4, {paper_coupling(hand.fingers[0].name, 3, 4), paper_coupling(hand.fingers[1].name, 3, 4)});
+  const PlantedGrasp p = plant_grasp(
+      hand, rng, 4,
+      {paper_coupling(hand.fingers[0].name, 3, 4), paper_coupling(hand.fingers[1].name, 3, 4)});
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 0);
   const SolverOptions o = grasp_search_options(hand, p.grasp, f, {});

@@ -73,7 +73,8 @@ TEST(GraspSolve, FourFingersTwoCouplingsReturnThePlantedConfiguration) {
   Rng rng(2024);
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
-    const PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
+    const PlantedGrasp p =
+        plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -83,7 +84,9 @@ TEST(GraspSolve, ThreeFingersThreeCouplingsReturnThePlantedConfiguration) {
   for (int trial = 0; trial < 3; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
     const PlantedGrasp p =
-        plant_grasp(hand, rng, 3, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4), paper_coupling("index", 3, 4)});
+        plant_grasp(hand, rng, 3,
+                    {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4),
+                     paper_coupling("index", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -94,8 +97,10 @@ TEST(GraspSolve, TwoFingersFourCouplingsReturnThePlantedConfiguration) {
     HandModel hand = random_ma1_like_hand(rng);
     // phi_2 = phi_3 = phi_4 needs ranges that overlap.
     set_flexion_limits(hand, Interval(0.0, 1.2));
-    const PlantedGrasp p = plant_grasp(
-        hand, rng, 2, {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4), paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
+    const PlantedGrasp p =
+        plant_grasp(hand, rng, 2,
+                    {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4),
+                     paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
     expect_complete_and_planted(solve_grasp(hand, p), trial);
   }
 }
@@ -106,7 +111,8 @@ TEST(GraspSolve, UnreachableGraspIsCompleteAndEmpty) {
   Rng rng(80);
   for (int trial = 0; trial < 2; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
-    PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
+    PlantedGrasp p =
+        plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
     for (auto& c : p.grasp.contacts) c.point *= 4.0;
     const Outcome o = solve_grasp(hand, p);
     EXPECT_EQ(o.result.status, SolveStatus::kComplete) << "trial " << trial;
@@ -122,8 +128,9 @@ TEST(GraspSolve, ObjectParallelToThePalmAndZeroAbductionAreCertified) {
   Rng rng(79);
   HandModel hand = random_ma1_like_hand(rng);
   set_flexion_limits(hand, Interval(0.0, 1.2));
-  PlantedGrasp p = plant_grasp(
-      hand, rng, 2, {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4), paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
+  PlantedGrasp p = plant_grasp(hand, rng, 2,
+                               {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4),
+                                paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
   p.configuration.object_pose.topLeftCorner<3, 3>().setIdentity();
   p.configuration.joints[0][0] = 0.0;
   const auto couplings = p.grasp.couplings;

@@ -308,12 +308,14 @@ TEST(HandYaml, AxesNormalisedOrRefused) {
   EXPECT_NEAR(h.fingers[0].paper->abduction_axis.norm(), 1, 1e-15);
   EXPECT_NEAR(h.fingers[0].paper->zero_flexion_axis.norm(), 1, 1e-15);
   // zero_flexion_axis orthogonalised against the abduction axis.
-  EXPECT_NEAR(h.fingers[0].paper->abduction_axis.dot(h.fingers[0].paper->zero_flexion_axis), 0, 1e-15);
+  EXPECT_NEAR(h.fingers[0].paper->abduction_axis.dot(h.fingers[0].paper->zero_flexion_axis), 0,
+              1e-15);
   const HandModel h2 = parse_hand_yaml(
       replace(kHand, "zero_flexion_axis: [0, 1, 0]", "zero_flexion_axis: [0.0008, 1, 0.0002]"),
       "h.yaml");
   EXPECT_NEAR(h2.fingers[0].paper->zero_flexion_axis.norm(), 1, 1e-15);
-  EXPECT_NEAR(h2.fingers[0].paper->abduction_axis.dot(h2.fingers[0].paper->zero_flexion_axis), 0, 1e-15);
+  EXPECT_NEAR(h2.fingers[0].paper->abduction_axis.dot(h2.fingers[0].paper->zero_flexion_axis), 0,
+              1e-15);
   const Grasp g =
       parse_grasp_yaml(replace(kGrasp, "normal: [0, 0, 1]", "normal: [0, 0, 0.9995]"), "g.yaml");
   EXPECT_NEAR(g.contacts[0].normal.norm(), 1, 1e-15);

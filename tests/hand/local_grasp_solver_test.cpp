@@ -20,7 +20,8 @@ using test::Rng;
 using test::uniform;
 
 // Two couplings on four fingers: isolated solutions (dimension 0), as the MA-I experiment.
-const std::vector<Coupling> kCouplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
+const std::vector<Coupling> kCouplings = {paper_coupling("ring", 3, 4),
+                                          paper_coupling("middle", 3, 4)};
 
 PlantedGrasp random_planted(Rng& rng) {
   return plant_grasp(random_ma1_like_hand(rng), rng, 4, kCouplings);

@@ -344,8 +344,8 @@ int main(int argc, char** argv) {
       "plant", "print the grasp a hand configuration realises (contacts by forward kinematics)");
   std::string plant_hand, plant_configuration;
   plant_cmd->add_option("hand", plant_hand, "the hand (YAML)")->required();
-  plant_cmd->add_option("configuration", plant_configuration,
-                        "joint_positions and object_pose (JSON)")
+  plant_cmd
+      ->add_option("configuration", plant_configuration, "joint_positions and object_pose (JSON)")
       ->required();
 
   auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");

@@ -65,10 +65,11 @@ std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string
     fail("object_pose", "the rotation part is not a rotation");
   const Eigen::Vector3d origin = pose.topRightCorner<3, 1>();
 
-  std::string text = "# Contacts made by forward kinematics from a known configuration (allgrasp "
-                     "plant).\nhand: \"" +
-                     hand_path + "\"\nunits: {length: " + units.length + ", angle: " +
-                     units.angle + "}\ncontacts:\n";
+  std::string text =
+      "# Contacts made by forward kinematics from a known configuration (allgrasp "
+      "plant).\nhand: \"" +
+      hand_path + "\"\nunits: {length: " + units.length + ", angle: " + units.angle +
+      "}\ncontacts:\n";
   int fingers = 0;
   for (const FingerModel& f : hand.fingers) {
     std::vector<double> theta;
