@@ -79,22 +79,6 @@ FingertipContact finger_contact(const FingerModel& f, const std::vector<double>&
   return {tip * f.tip, tip.linear() * f.tip_normal};
 }
 
-std::vector<Eigen::Vector3d> finger_joint_points(const FingerModel& f,
-                                                 const std::vector<double>& theta) {
-  std::vector<Eigen::Vector3d> points;
-  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < f.joint_count(); ++i) {
-    const FingerJoint& joint = f.joints[static_cast<std::size_t>(i)];
-    points.push_back(motion * joint.point);
-    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
-    turn.linear() = Eigen::AngleAxisd(theta[static_cast<std::size_t>(i)], joint.axis).matrix();
-    turn.translation() = joint.point - turn.linear() * joint.point;
-    motion = motion * turn;
-  }
-  points.push_back(motion * f.tip_frame * f.tip);
-  return points;
-}
-
 std::optional<PaperFinger> paper_finger_of_chain(const FingerModel& f, double tolerance) {
   if (f.joint_count() != 4) return std::nullopt;
   const FingerJoint* j = f.joints.data();

@@ -110,14 +110,11 @@ struct HandModel {
 };
 
 // Forward kinematics of a finger at joint angles `theta` (one per joint): the fingertip contact
-// point and outward normal in the palm frame, and each joint's point (after the joints before it
-// have turned), the links' ends for drawing.
+// point and outward normal in the palm frame.
 struct FingertipContact {
   Eigen::Vector3d point, normal;
 };
 FingertipContact finger_contact(const FingerModel& finger, const std::vector<double>& theta);
-std::vector<Eigen::Vector3d> finger_joint_points(const FingerModel& finger,
-                                                 const std::vector<double>& theta);
 // The rigid motion of the tip link from the zero configuration (palm frame).
 Eigen::Isometry3d finger_motion(const FingerModel& finger, const std::vector<double>& theta,
                                 int joints = -1);

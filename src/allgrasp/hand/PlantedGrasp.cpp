@@ -20,16 +20,8 @@ Eigen::Vector3d random_unit(std::mt19937_64& rng) {
   return v.normalized();
 }
 
-// Round-trip exact text for a double, so the files describe exactly the planted grasp.
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
-std::string vector_text(const Eigen::Vector3d& v) {
-  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
-}
+std::string number(double x) { return round_trip_text(x); }
+std::string vector_text(const Eigen::Vector3d& v) { return round_trip_text(v); }
 
 std::string couplings_text(const std::vector<Coupling>& couplings) {
   std::string text = "couplings:\n";
@@ -49,6 +41,17 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 }  // namespace
+
+std::string round_trip_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string round_trip_text(const Eigen::Vector3d& v) {
+  return "[" + round_trip_text(v[0]) + ", " + round_trip_text(v[1]) + ", " + round_trip_text(v[2]) +
+         "]";
+}
 
 HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count) {
   if (finger_count < 1 || finger_count > 5)

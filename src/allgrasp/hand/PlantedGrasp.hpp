@@ -36,6 +36,11 @@ PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger
 
 // The hand and grasp as YAML files (design.md section 4, metres and radians), so that the
 // command line can solve a planted grasp. The grasp file names the hand file by its path.
+// Round-trip exact text of a double ("%.17g") and of a vector ("[x, y, z]"), so that files
+// describe exactly the grasp they were made from.
+std::string round_trip_text(double x);
+std::string round_trip_text(const Eigen::Vector3d& v);
+
 // The hand must have the paper's fingers only.
 void write_hand_yaml(const HandModel& hand, const std::string& path);
 // phi_second = phi_first on the paper's finger `finger` (joints 1..4).

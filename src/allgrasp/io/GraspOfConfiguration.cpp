@@ -3,23 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "allgrasp/hand/PlantedGrasp.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
-
-namespace {
-
-std::string number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
-
-std::string vector_text(const Eigen::Vector3d& v) {
-  return "[" + number(v[0]) + ", " + number(v[1]) + ", " + number(v[2]) + "]";
-}
-
-}  // namespace
 
 std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string& hand_path,
                                         const nlohmann::json& c, const std::string& file) {
@@ -81,8 +68,8 @@ std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string
     const FingertipContact tip = finger_contact(f, theta);
     const Eigen::Vector3d point = rotation.transpose() * (tip.point - origin) / metres;
     const Eigen::Vector3d normal = -(rotation.transpose() * tip.normal).normalized();
-    text += "  - {finger: " + f.name + ", point: " + vector_text(point) +
-            ", normal: " + vector_text(normal) + "}\n";
+    text += "  - {finger: " + f.name + ", point: " + round_trip_text(point) +
+            ", normal: " + round_trip_text(normal) + "}\n";
     ++fingers;
   }
   if (fingers == 0) fail("joint_positions", "no finger has its joints given");
