@@ -65,15 +65,30 @@ Picture read_png(const fs::path& path) {
 json planted_curve_result() {
   json fingers = json::array();
   const double x[3] = {-30, 0, 30};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
+    // The paper's finger in the result's form (grasp_json): the chain at phi = 0 (phalanges
+    // along r1 = z, flexion about r0 = x) and the paper's parameters.
+    json joints = json::array();
+    const double along[4] = {0, 0, 45, 75};
+    for (int j = 0; j < 4; ++j)
+      joints.push_back({{"name", "finger" + std::to_string(k) + "_phi" + std::to_string(j + 1)},
+                        {"point", {x[k], 0, along[j]}},
+                        {"axis", j == 0 ? json{0, 0, 1} : json{1, 0, 0}},
+                        {"limits", j == 0 ? json{-20, 20} : json{0, 90}}});
+    // The distal frame (r0, r1, r0 x r1) = (x, z, -y): the tip [0, 20, -8] lies at z + 20, y + 8.
     fingers.push_back({{"name", "finger" + std::to_string(k)},
-                       {"base", {x[k], 0, 0}},
-                       {"abduction_axis", {0, 0, 1}},
-                       {"zero_flexion_axis", {1, 0, 0}},
-                       {"phalanges", {45, 30}},
-                       {"tip", {0, 20, -8}},
-                       {"tip_normal", {0, 0, -1}},
-                       {"limits", {{-20, 20}, {0, 90}, {0, 90}, {0, 90}}}});
+                       {"joints", joints},
+                       {"tip_point", {x[k], 8, 95}},
+                       {"tip_normal", {0, 1, 0}},
+                       {"paper",
+                        {{"base", {x[k], 0, 0}},
+                         {"abduction_axis", {0, 0, 1}},
+                         {"zero_flexion_axis", {1, 0, 0}},
+                         {"phalanges", {45, 30}},
+                         {"tip", {0, 20, -8}},
+                         {"tip_normal", {0, 0, -1}},
+                         {"limits", {{-20, 20}, {0, 90}, {0, 90}, {0, 90}}}}}});
+  }
   json contacts = json::array();
   for (int k = 0; k < 3; ++k)
     contacts.push_back(
@@ -219,20 +234,21 @@ TEST_F(ViewerBrowser, PageKinematicsAgreeWithTheLibrary) {
   const json& point = path[index];
   double expected = 0;
   for (const auto& f : result["hand"]["fingers"]) {
-    allgrasp::FingerModel m;
     auto vec = [](const json& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
-    m.base = vec(f["base"]);
-    m.abduction_axis = vec(f["abduction_axis"]);
-    m.zero_flexion_axis = vec(f["zero_flexion_axis"]);
-    m.proximal = f["phalanges"][0];
-    m.middle = f["phalanges"][1];
-    m.tip = vec(f["tip"]);
-    m.tip_normal = vec(f["tip_normal"]);
-    std::array<double, 4> phi{};
+    const json& p = f["paper"];
+    allgrasp::PaperFinger m;
+    m.base = vec(p["base"]);
+    m.abduction_axis = vec(p["abduction_axis"]);
+    m.zero_flexion_axis = vec(p["zero_flexion_axis"]);
+    m.proximal = p["phalanges"][0];
+    m.middle = p["phalanges"][1];
+    m.tip = vec(p["tip"]);
+    m.tip_normal = vec(p["tip_normal"]);
+    std::vector<double> phi(4);
     const std::string name = f["name"];
     for (int q = 0; q < 4; ++q) phi[q] = point["joints"][name][q].get<double>() * M_PI / 180;
     const Eigen::Vector3d tip =
-        allgrasp::fingertip_contact(m, allgrasp::finger_frames(m, phi)).point;
+        allgrasp::finger_contact(allgrasp::paper_finger_model(name, m), phi).point;
     Eigen::Matrix4d T;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) T(r, c) = point["object_pose"][r][c];

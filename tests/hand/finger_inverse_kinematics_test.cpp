@@ -49,11 +49,15 @@ Box pose_box(const Problem& problem, Rng& rng, double width, double shift = 0) {
   return box;
 }
 
-bool holds(const Box& box, const std::vector<double>& point) {
-  if (box.is_empty()) return false;
+// The box holds the point; else says which variable does not.
+::testing::AssertionResult holds(const Box& box, const std::vector<double>& point) {
+  if (box.is_empty()) return ::testing::AssertionFailure() << "the box is empty";
   for (std::size_t i = 0; i < point.size(); ++i)
-    if (!box[i].contains(point[i])) return false;
-  return true;
+    if (!box[i].contains(point[i]))
+      return ::testing::AssertionFailure()
+             << "variable " << i << " = " << point[i] << " is outside [" << box[i].lo() << ", "
+             << box[i].hi() << "]";
+  return ::testing::AssertionSuccess();
 }
 
 TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
@@ -62,7 +66,7 @@ TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
   for (int trial = 0; trial < 40; ++trial) {
     const int fingers = 2 + trial % 3;
     std::vector<Coupling> couplings;
-    if (trial % 2 == 0) couplings = {{"ring", 3, 4}, {"middle", 3, 4}};
+    if (trial % 2 == 0) couplings = {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)};
     const Problem problem = planted_problem(rng, fingers, couplings);
     ASSERT_TRUE(holds(problem.lifted.initial_box(), problem.point)) << "trial " << trial;
     FingerInverseKinematics contractor(problem.planted.hand, problem.planted.grasp,
@@ -87,7 +91,8 @@ TEST(FingerInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
 
 TEST(FingerInverseKinematics, NarrowPoseGivesTheJoints) {
   Rng rng(99);
-  const Problem problem = planted_problem(rng, 4, {{"ring", 3, 4}, {"middle", 3, 4}});
+  const Problem problem =
+      planted_problem(rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
   FingerInverseKinematics contractor(problem.planted.hand, problem.planted.grasp,
                                      problem.formulation);
   Box box = pose_box(problem, rng, 1e-9);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "allgrasp/io/RobotDescriptionFile.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
@@ -135,7 +136,9 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(field, "expected a joint number 1..4, got " + describe(n));
     }
-    if (j < 1 || j > 4) fail(field, "joint numbers run from 1 to 4, got " + std::to_string(j));
+    if (j < 1 || j > 7)
+      fail(field,
+           "joint numbers run from 1 to 4 (7 on a general finger), got " + std::to_string(j));
     return j;
   }
 
@@ -182,7 +185,9 @@ class Reader {
     return u;
   }
 
-  std::vector<Coupling> couplings(const YAML::Node& root) const {
+  // Couplings by joint name, {joints: [a, b], ratio, offset} (theta_b = ratio theta_a +
+  // offset), or by number within a finger, {finger, joints: [i, j]} (phi_j = phi_i).
+  std::vector<Coupling> couplings(const YAML::Node& root, const Units& units) const {
     std::vector<Coupling> out;
     const YAML::Node list = root["couplings"];
     if (!list.IsDefined() || list.IsNull()) return out;
@@ -191,18 +196,43 @@ class Reader {
       const std::string field = index("couplings", i);
       const YAML::Node c = list[i];
       expect_map(c, field);
-      check_keys(c, field, {"finger", "joints"});
+      check_keys(c, field, {"finger", "joints", "ratio", "offset"});
       Coupling coupling;
-      coupling.finger = text(required(c, "finger", field), join(field, "finger"));
+      coupling.field = field;
       const std::string jfield = join(field, "joints");
       const YAML::Node joints = required(c, "joints", field);
-      expect_size(joints, 2, jfield, "two joint numbers [a, b]");
-      coupling.first = joint(joints[0], index(jfield, 0));
-      coupling.second = joint(joints[1], index(jfield, 1));
-      if (coupling.first == coupling.second)
-        fail(jfield, "a coupling joins two different joints, got [" +
-                         std::to_string(coupling.first) + ", " + std::to_string(coupling.second) +
-                         "]");
+      if (c["finger"].IsDefined()) {
+        coupling.finger = text(c["finger"], join(field, "finger"));
+        expect_size(joints, 2, jfield, "two joint numbers [a, b]");
+        coupling.first_joint = joint(joints[0], index(jfield, 0));
+        coupling.second_joint = joint(joints[1], index(jfield, 1));
+        if (coupling.first_joint == coupling.second_joint)
+          fail(jfield, "a coupling joins two different joints, got [" +
+                           std::to_string(coupling.first_joint) + ", " +
+                           std::to_string(coupling.second_joint) + "]");
+      } else {
+        expect_size(joints, 2, jfield, "two joint names [a, b] (or give 'finger' and numbers)");
+        int numbered = 0;
+        if (joints[0].IsScalar() && YAML::convert<int>::decode(joints[0], numbered))
+          fail(join(field, "finger"),
+               "missing required field 'finger' (joints given by number "
+               "are numbers within a finger)");
+        coupling.first = text(joints[0], index(jfield, 0));
+        coupling.second = text(joints[1], index(jfield, 1));
+        if (coupling.first == coupling.second)
+          fail(jfield, "a coupling joins two different joints, got '" + coupling.first + "' twice");
+      }
+      if (c["ratio"].IsDefined()) {
+        coupling.ratio = number(c["ratio"], join(field, "ratio"));
+        // Only +-1 keeps (cos, sin) of the coupled joint linear in its partner's: another ratio
+        // would need cos(m theta) of a non-integer m, which no polynomial gives exactly.
+        if (coupling.ratio != 1 && coupling.ratio != -1)
+          fail(join(field, "ratio"), "ratio " + format(coupling.ratio) +
+                                         " is not supported: only 1 and -1 couplings are exact "
+                                         "in the formulation (theta_b = +-theta_a + offset)");
+      }
+      if (c["offset"].IsDefined())
+        coupling.offset = number(c["offset"], join(field, "offset")) * units.radians_per_angle();
       out.push_back(coupling);
     }
     return out;
@@ -219,8 +249,8 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
                {"name", "base", "abduction_axis", "zero_flexion_axis", "phalanges", "tip",
                 "tip_normal", "limits"});
   const double m = units.metres_per_length();
-  FingerModel finger;
-  finger.name = r.text(r.required(f, "name", field), join(field, "name"));
+  PaperFinger finger;
+  const std::string name = r.text(r.required(f, "name", field), join(field, "name"));
   finger.base = m * r.vector3(r.required(f, "base", field), join(field, "base"));
   finger.abduction_axis =
       r.unit(r.required(f, "abduction_axis", field), join(field, "abduction_axis"));
@@ -269,12 +299,131 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
                          format(hi - lo) + " " + units.angle + ")");
     finger.limits[k] = hull(Interval(lo) * rad, Interval(hi) * rad);
   }
-  return finger;
+  return paper_finger_model(name, finger);
+}
+
+}  // namespace
+
+void resolve_coupling_names(std::vector<Coupling>& couplings, const HandModel& hand,
+                            const std::string& file) {
+  const Reader r(file);
+  std::string names;
+  for (const auto& f : hand.fingers) names += (names.empty() ? "" : ", ") + f.name;
+  const std::string hand_name = hand.name.empty() ? hand.file : hand.name;
+  for (Coupling& c : couplings) {
+    if (!c.finger.empty()) {
+      const int f = hand.find(c.finger);
+      if (f < 0)
+        r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
+                                            "' (fingers: " + names + ")");
+      const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+      for (std::size_t k = 0; k < 2; ++k) {
+        const int j = k == 0 ? c.first_joint : c.second_joint;
+        if (j < 1 || j > finger.joint_count())
+          r.fail(index(join(c.field, "joints"), k),
+                 "joint numbers of finger '" + finger.name + "' run from 1 to " +
+                     std::to_string(finger.joint_count()) + ", got " + std::to_string(j));
+      }
+      c.first = finger.joints[static_cast<std::size_t>(c.first_joint - 1)].name;
+      c.second = finger.joints[static_cast<std::size_t>(c.second_joint - 1)].name;
+      c.finger.clear();
+    }
+    for (const std::string* joint : {&c.first, &c.second})
+      if (!hand.find_joint(*joint).found())
+        r.fail(join(c.field, "joints"),
+               "no joint named '" + *joint + "' in hand '" + hand_name + "'");
+    if (c.first == c.second)
+      r.fail(join(c.field, "joints"),
+             "a coupling joins two different joints, got '" + c.first + "' twice");
+  }
+}
+
+namespace {
+
+// A hand from a robot description (design.md section 4): the description file, the palm link
+// and per finger its tip link, contact point and normal in that link's frame. Each finger's
+// joints are the revolute joints on the path palm -> tip link; mimic joints become couplings.
+HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const std::string& file) {
+  r.check_keys(root, "", {"name", "units", "description", "palm", "fingers", "couplings"});
+  HandModel hand;
+  hand.file = file;
+  hand.units = r.units(root);
+  const double m = hand.units.metres_per_length();
+  const std::filesystem::path relative = r.text(r.required(root, "description", ""), "description");
+  hand.description = (std::filesystem::path(file).parent_path() / relative).string();
+  const RobotDescription description = read_robot_description(hand.description);
+  hand.name = root["name"].IsDefined() ? r.text(root["name"], "name") : description.name;
+  const std::string palm = r.text(r.required(root, "palm", ""), "palm");
+  const YAML::Node fingers = r.required(root, "fingers", "");
+  r.expect_list(fingers, "fingers");
+  if (fingers.size() == 0) r.fail("fingers", "a hand needs at least one finger");
+  for (std::size_t i = 0; i < fingers.size(); ++i) {
+    const std::string field = index("fingers", i);
+    const YAML::Node f = fingers[i];
+    r.expect_map(f, field);
+    r.check_keys(f, field, {"name", "tip_link", "tip", "tip_normal"});
+    FingerModel finger;
+    finger.name = r.text(r.required(f, "name", field), join(field, "name"));
+    if (hand.find(finger.name) >= 0)
+      r.fail(join(field, "name"), "finger name '" + finger.name + "' is already used");
+    const std::string tip_link = r.text(r.required(f, "tip_link", field), join(field, "tip_link"));
+    const DescriptionChain chain = chain_between(description, palm, tip_link);
+    if (chain.joints.empty())
+      r.fail(join(field, "tip_link"), "no revolute joint between '" + palm + "' and '" + tip_link +
+                                          "' in " + hand.description);
+    if (chain.joints.size() > 7)
+      r.fail(join(field, "tip_link"), "a finger has at most 7 joints, the path to '" + tip_link +
+                                          "' has " + std::to_string(chain.joints.size()));
+    for (const ChainJoint& joint : chain.joints) {
+      if (hand.find_joint(joint.name).found())
+        r.fail(join(field, "tip_link"), "joint '" + joint.name + "' is on two fingers' paths");
+      // An unlimited joint takes every position within one turn.
+      const Interval limits = joint.limits.is_bounded() && joint.limits.width() <= 2 * M_PI
+                                  ? joint.limits
+                                  : Interval(-M_PI, M_PI);
+      finger.joints.push_back({joint.name, joint.point, joint.axis.normalized(), limits});
+      if (joint.mimic) {
+        const Mimic& mimic = *joint.mimic;
+        const std::string where = description_where(description, joint.line);
+        if (mimic.joint.empty())
+          throw InputError(where, "joint '" + joint.name +
+                                      "' is locked (an equality without a second joint): not "
+                                      "supported on a finger");
+        if (mimic.multiplier != 1 && mimic.multiplier != -1)
+          throw InputError(where, "joint '" + joint.name + "' follows '" + mimic.joint +
+                                      "' with multiplier " + format(mimic.multiplier) +
+                                      ": only 1 and -1 are exact in the formulation");
+        Coupling coupling;
+        coupling.first = mimic.joint;
+        coupling.second = joint.name;
+        coupling.ratio = mimic.multiplier;
+        coupling.offset = mimic.offset;
+        coupling.field = "description " + joint.name;
+        hand.couplings.push_back(coupling);
+      }
+    }
+    finger.tip_frame = chain.tip_frame;
+    finger.tip = m * r.vector3(r.required(f, "tip", field), join(field, "tip"));
+    finger.tip_normal = r.unit(r.required(f, "tip_normal", field), join(field, "tip_normal"));
+    finger.paper = paper_finger_of_chain(finger);
+    hand.fingers.push_back(std::move(finger));
+  }
+  // A mimic joint whose leader is on no finger moves with a joint the hand does not model: it
+  // is left free (a superset of the configurations, never fewer).
+  std::vector<Coupling> couplings;
+  for (const Coupling& c : hand.couplings)
+    if (hand.find_joint(c.first).found()) couplings.push_back(c);
+  hand.couplings = couplings;
+  std::vector<Coupling> extra = r.couplings(root, hand.units);
+  resolve_coupling_names(extra, hand, file);
+  hand.couplings.insert(hand.couplings.end(), extra.begin(), extra.end());
+  return hand;
 }
 
 HandModel parse_hand(const std::string& text, const std::string& file) {
   const Reader r(file);
   const YAML::Node root = r.load(text);
+  if (root["description"].IsDefined()) return parse_description_hand(r, root, file);
   r.check_keys(root, "", {"name", "units", "fingers", "couplings"});
   HandModel hand;
   hand.file = file;
@@ -293,11 +442,8 @@ HandModel parse_hand(const std::string& text, const std::string& file) {
                                       index("fingers", static_cast<std::size_t>(other)));
     hand.fingers.push_back(std::move(finger));
   }
-  hand.couplings = r.couplings(root);
-  for (std::size_t i = 0; i < hand.couplings.size(); ++i)
-    if (hand.find(hand.couplings[i].finger) < 0)
-      r.fail(join(index("couplings", i), "finger"),
-             "no finger named '" + hand.couplings[i].finger + "' in the hand");
+  hand.couplings = r.couplings(root, hand.units);
+  resolve_coupling_names(hand.couplings, hand, file);
   return hand;
 }
 
@@ -333,13 +479,13 @@ Grasp parse_grasp(const std::string& text, const std::string& file) {
     grasp.contacts.push_back(std::move(contact));
   }
 
-  grasp.couplings = r.couplings(root);
-  for (std::size_t i = 0; i < grasp.couplings.size(); ++i) {
+  grasp.couplings = r.couplings(root, grasp.units);
+  for (const Coupling& k : grasp.couplings) {
+    if (k.finger.empty()) continue;
     bool used = false;
-    for (const auto& c : grasp.contacts) used = used || c.finger == grasp.couplings[i].finger;
+    for (const auto& c : grasp.contacts) used = used || c.finger == k.finger;
     if (!used)
-      r.fail(join(index("couplings", i), "finger"),
-             "finger '" + grasp.couplings[i].finger + "' has no contact in this grasp");
+      r.fail(join(k.field, "finger"), "finger '" + k.finger + "' has no contact in this grasp");
   }
 
   const YAML::Node pose = root["object_in_world"];
@@ -419,23 +565,29 @@ void check_grasp_against_hand(const Grasp& grasp, const HandModel& hand) {
       if (grasp.contacts[k].finger == finger)
         r.fail(field, "finger '" + finger + "' already has a contact at " + index("contacts", k));
   }
-  for (std::size_t i = 0; i < grasp.couplings.size(); ++i) {
-    const Coupling& c = grasp.couplings[i];
-    const std::string field = index("couplings", i);
+  for (const Coupling& c : grasp.couplings) {
+    if (c.finger.empty()) continue;
     if (hand.find(c.finger) < 0)
-      r.fail(join(field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
-                                        "' (fingers: " + names + ")");
+      r.fail(join(c.field, "finger"), "no finger named '" + c.finger + "' in hand '" + hand_name +
+                                          "' (fingers: " + names + ")");
     bool used = false;
     for (const auto& contact : grasp.contacts) used = used || contact.finger == c.finger;
     if (!used)
-      r.fail(join(field, "finger"), "finger '" + c.finger + "' has no contact in this grasp");
-    for (int j : {c.first, c.second})
-      if (j < 1 || j > 4)
-        r.fail(join(field, "joints"), "joint numbers run from 1 to 4, got " + std::to_string(j));
-    if (c.first == c.second)
-      r.fail(join(field, "joints"), "a coupling joins two different joints, got [" +
-                                        std::to_string(c.first) + ", " + std::to_string(c.second) +
-                                        "]");
+      r.fail(join(c.field, "finger"), "finger '" + c.finger + "' has no contact in this grasp");
+  }
+  std::vector<Coupling> couplings = grasp.couplings;
+  resolve_coupling_names(couplings, hand, grasp.file);
+  for (const Coupling& c : couplings) {
+    for (const std::string* joint : {&c.first, &c.second}) {
+      const JointIndex at = hand.find_joint(*joint);
+      bool used = false;
+      for (const auto& contact : grasp.contacts)
+        used = used || contact.finger == hand.fingers[static_cast<std::size_t>(at.finger)].name;
+      if (!used)
+        r.fail(join(c.field, "joints"), "joint '" + *joint + "' is on finger '" +
+                                            hand.fingers[static_cast<std::size_t>(at.finger)].name +
+                                            "', which has no contact in this grasp");
+    }
   }
 }
 
@@ -447,6 +599,7 @@ GraspProblem read_grasp_problem(const std::string& grasp_file, const std::string
     throw InputError(grasp_file, "no hand: give 'hand:' in the grasp file or --hand HAND.yaml");
   p.hand = read_hand_yaml(hand_path);
   check_grasp_against_hand(p.grasp, p.hand);
+  resolve_coupling_names(p.grasp.couplings, p.hand, p.grasp.file);
   return p;
 }
 
