@@ -8,7 +8,7 @@ import numpy.typing as npt
 _Vector = Union[Sequence[float], npt.ArrayLike]
 _Units = Mapping[str, str]
 _Contact = Union[Tuple[str, _Vector, _Vector], Mapping[str, Any]]
-_Coupling = Union[Tuple[str, str], Mapping[str, Any]]
+_Coupling = Union[Tuple[str, str], Tuple[str, str, float, float], Mapping[str, Any]]
 _Progress = Optional[Callable[[dict], Any]]
 
 class Hand:
@@ -26,7 +26,7 @@ class Hand:
     @property
     def limits(self) -> dict[str, np.ndarray]: ...
     @property
-    def couplings(self) -> list[tuple[str, str]]: ...
+    def couplings(self) -> list[Union[tuple[str, str], tuple[str, str, float, float]]]: ...
 
 class Grasp:
     """A precision grasp on a hand: contacts (finger, point, normal) in the object frame."""
@@ -47,7 +47,7 @@ class Grasp:
     @property
     def contacts(self) -> list[tuple[str, np.ndarray, np.ndarray]]: ...
     @property
-    def couplings(self) -> list[tuple[str, str]]: ...
+    def couplings(self) -> list[Union[tuple[str, str], tuple[str, str, float, float]]]: ...
     @property
     def object_in_world(self) -> Optional[np.ndarray]: ...
     @property

@@ -18,10 +18,10 @@ namespace {
 // The name Grasp(...) gives a grasp built in code, in its errors ("Grasp: contacts[0].finger").
 constexpr const char* kCodeGraspName = "Grasp";
 
-// The joints of a finger by name: the paper's finger has phi_1..phi_4, named `finger`_phi1..4.
+// The joints of a finger by name, from the palm to the tip.
 std::vector<std::string> joint_names(const FingerModel& finger) {
   std::vector<std::string> names;
-  for (int i = 1; i <= 4; ++i) names.push_back(finger.name + "_phi" + std::to_string(i));
+  for (const auto& joint : finger.joints) names.push_back(joint.name);
   return names;
 }
 
@@ -32,18 +32,16 @@ py::dict units_dict(const Units& units) {
   return d;
 }
 
-// A coupling as two joint names.
-py::tuple coupling_joints(const HandModel& hand, const Coupling& c) {
-  const int f = hand.find(c.finger);
-  if (f < 0) return py::make_tuple(c.finger, c.finger);  // checked grasps never get here
-  const auto names = joint_names(hand.fingers[static_cast<std::size_t>(f)]);
-  return py::make_tuple(names[static_cast<std::size_t>(c.first - 1)],
-                        names[static_cast<std::size_t>(c.second - 1)]);
+// A coupling as (jointA, jointB) when jointB = jointA, else (jointA, jointB, ratio, offset)
+// with the offset in `units`' angle unit.
+py::tuple coupling_tuple(const Coupling& c, const Units& units) {
+  if (c.ratio == 1 && c.offset == 0) return py::make_tuple(c.first, c.second);
+  return py::make_tuple(c.first, c.second, c.ratio, c.offset / units.radians_per_angle());
 }
 
-py::list couplings_list(const HandModel& hand, const std::vector<Coupling>& couplings) {
+py::list couplings_list(const std::vector<Coupling>& couplings, const Units& units) {
   py::list out;
-  for (const auto& c : couplings) out.append(coupling_joints(hand, c));
+  for (const auto& c : couplings) out.append(coupling_tuple(c, units));
   return out;
 }
 
@@ -89,36 +87,31 @@ nlohmann::json contact_json(const py::handle& contact, const std::string& field)
           {"normal", to_json(c[2], field + ".normal")}};
 }
 
-// A coupling given as two joint names (jointB = jointA) or as the grasp file writes it.
+// A coupling given as joint names (jointA, jointB) meaning jointB = jointA, as (jointA, jointB,
+// ratio, offset) meaning jointB = ratio jointA + offset, or as the grasp file writes it.
 nlohmann::json coupling_json(const HandModel& hand, const py::handle& coupling,
                              const std::string& field) {
   if (py::isinstance<py::dict>(coupling)) return to_json(coupling, field);
   const std::string where = std::string(kCodeGraspName) + ": " + field;
   if (!py::isinstance<py::sequence>(coupling) || py::isinstance<py::str>(coupling) ||
-      py::len(coupling) != 2)
-    throw InputError(where, "a coupling is two joint names (jointA, jointB) or a dict");
+      (py::len(coupling) != 2 && py::len(coupling) != 4))
+    throw InputError(where,
+                     "a coupling is (jointA, jointB), (jointA, jointB, ratio, offset) or a dict");
   const auto c = coupling.cast<py::sequence>();
-  std::string finger_name;
-  std::vector<int> joints;
+  nlohmann::json joints = nlohmann::json::array();
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string name = py::str(c[k]);
-    const std::size_t before = joints.size();
-    for (const auto& finger : hand.fingers) {
-      const auto names = joint_names(finger);
-      for (std::size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) {
-          if (k == 1 && finger_name != finger.name)
-            throw InputError(where, "joints '" + py::str(c[0]).cast<std::string>() + "' and '" +
-                                        name + "' are on different fingers");
-          finger_name = finger.name;
-          joints.push_back(static_cast<int>(i + 1));
-        }
-    }
-    if (joints.size() == before)
+    if (!hand.find_joint(name).found())
       throw InputError(where + "[" + std::to_string(k) + "]",
                        "no joint named '" + name + "' in hand '" + hand.name + "'");
+    joints.push_back(name);
   }
-  return {{"finger", finger_name}, {"joints", joints}};
+  nlohmann::json out = {{"joints", joints}};
+  if (py::len(coupling) == 4) {
+    out["ratio"] = to_json(c[2], field + "[2]");
+    out["offset"] = to_json(c[3], field + "[3]");
+  }
+  return out;
 }
 
 PythonGrasp make_grasp(const PythonHand& hand, const py::sequence& contacts,
@@ -144,6 +137,7 @@ PythonGrasp make_grasp(const PythonHand& hand, const py::sequence& contacts,
     document["object_in_world"] = to_json(object_in_world, "object_in_world");
   PythonGrasp out{hand.model, parse_grasp_yaml(document.dump(), kCodeGraspName)};
   check_grasp_against_hand(out.grasp, *out.hand);
+  resolve_coupling_names(out.grasp.couplings, *out.hand, out.grasp.file);
   return out;
 }
 
@@ -168,9 +162,10 @@ py::tuple forward_kinematics(const PythonHand& hand, const std::string& finger_n
   if (joints.size() != count)
     throw InputError("joints", "finger '" + finger.name + "' has " + std::to_string(count) +
                                    " joints, got " + std::to_string(joints.size()) + " angles");
-  std::array<double, 4> phi{};
-  for (std::size_t i = 0; i < 4; ++i) phi[i] = joints[i] * model.units.radians_per_angle();
-  const FingertipContact tip = fingertip_contact(finger, finger_frames(finger, phi));
+  std::vector<double> theta(joints.size());
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    theta[i] = joints[i] * model.units.radians_per_angle();
+  const FingertipContact tip = finger_contact(finger, theta);
   const Eigen::Vector3d point = tip.point / model.units.metres_per_length();
   return py::make_tuple(point, tip.normal);
 }
@@ -190,10 +185,10 @@ py::dict limits_dict(const HandModel& hand) {
   py::dict d;
   const double angle = hand.units.radians_per_angle();
   for (const auto& f : hand.fingers) {
-    Eigen::MatrixX2d limits(static_cast<Eigen::Index>(f.limits.size()), 2);
-    for (std::size_t i = 0; i < f.limits.size(); ++i) {
-      limits(static_cast<Eigen::Index>(i), 0) = f.limits[i].lo() / angle;
-      limits(static_cast<Eigen::Index>(i), 1) = f.limits[i].hi() / angle;
+    Eigen::MatrixX2d limits(static_cast<Eigen::Index>(f.joints.size()), 2);
+    for (std::size_t i = 0; i < f.joints.size(); ++i) {
+      limits(static_cast<Eigen::Index>(i), 0) = f.joints[i].limits.lo() / angle;
+      limits(static_cast<Eigen::Index>(i), 1) = f.joints[i].limits.hi() / angle;
     }
     d[py::str(f.name)] = limits;
   }
@@ -252,8 +247,10 @@ Made by load_hand(path). Numbers are in the hand file's units (Hand.units).)")
           "hand's angle unit.")
       .def_property_readonly(
           "couplings",
-          [](const PythonHand& h) { return couplings_list(*h.model, h.model->couplings); },
-          "The hand's mechanical couplings as (jointA, jointB) names: jointB = jointA.")
+          [](const PythonHand& h) { return couplings_list(h.model->couplings, h.model->units); },
+          "The hand's mechanical couplings: (jointA, jointB) for jointB = jointA, or (jointA, "
+          "jointB, "
+          "ratio, offset) for jointB = ratio jointA + offset (offset in the hand's angle unit).")
       .def("__repr__", [](const PythonHand& h) { return hand_repr(*h.model); });
 
   m.def(
@@ -261,7 +258,9 @@ Made by load_hand(path). Numbers are in the hand file's units (Hand.units).)")
       [](const py::object& path) {
         return PythonHand{std::make_shared<const HandModel>(read_hand_yaml(path_text(path)))};
       },
-      py::arg("path"), R"(Reads a hand file (YAML, design.md section 4).
+      py::arg("path"),
+      R"(Reads a hand file (YAML, design.md section 4): fingers written out, or a robot
+description (URDF or MJCF) with the palm and each finger's tip link.
 
 Raises ValueError naming the file and the field when it is malformed.)");
 
@@ -272,8 +271,9 @@ Grasp(hand, contacts, couplings=(), object_in_world=None, units=None)
 contacts: a sequence of (finger, point, normal), or of dicts with those keys: the contact
     point and the outward normal of the object's surface, in the object frame.
 couplings: joints to move together, each a pair of joint names (jointA, jointB) meaning
-    jointB = jointA (names as in Hand.joints), or a dict as a grasp file writes it
-    ({'finger': 'ring', 'joints': [3, 4]}).
+    jointB = jointA (names as in Hand.joints), (jointA, jointB, ratio, offset) meaning
+    jointB = ratio jointA + offset (ratio 1 or -1, offset in the grasp's angle unit), or a
+    dict as a grasp file writes it ({'finger': 'ring', 'joints': [3, 4]}).
 object_in_world: the object's pose in the world (4x4), to get the wrist pose in results.
 units: {'length': 'm'|'mm', 'angle': 'rad'|'deg'} of the points given here and of the
     results; by default the hand's units.
@@ -296,8 +296,8 @@ contacts[0].finger: no finger named 'pinky' ...") when something is wrong.)")
           "[(finger, point, normal)] in the object frame, in the grasp's units.")
       .def_property_readonly(
           "couplings",
-          [](const PythonGrasp& g) { return couplings_list(*g.hand, g.grasp.couplings); },
-          "The grasp's couplings (besides the hand's) as (jointA, jointB) names.")
+          [](const PythonGrasp& g) { return couplings_list(g.grasp.couplings, g.grasp.units); },
+          "The grasp's couplings (besides the hand's), as Hand.couplings gives them.")
       .def_property_readonly(
           "object_in_world", [](const PythonGrasp& g) { return object_in_world(g.grasp); },
           "T_wo (4x4, the grasp's length unit), or None.")
