@@ -16,8 +16,11 @@ target_link_libraries(solution_set_sample PRIVATE allgrasp_core)
 add_executable(minibex_to_phc minibex_to_phc.cpp)
 target_compile_options(minibex_to_phc PRIVATE ${ALLGRASP_WARNINGS})
 target_link_libraries(minibex_to_phc PRIVATE allgrasp_core)
+add_executable(best_nearest best_nearest.cpp)
+target_compile_options(best_nearest PRIVATE ${ALLGRASP_WARNINGS})
+target_link_libraries(best_nearest PRIVATE allgrasp_core)
 add_custom_target(benchmarks DEPENDS bench_systems bench_components local_ik_baseline stress
-                                     solution_set_sample minibex_to_phc)
+                                     solution_set_sample minibex_to_phc best_nearest)
 # Planted stress (docs/reliability.md): the CI-sized run is a test, the long run a `long` one.
 add_executable(stress stress.cpp stress_grasps.cpp)
 target_compile_options(stress PRIVATE ${ALLGRASP_WARNINGS})

@@ -13,13 +13,17 @@
 #include <sstream>
 #include <thread>
 
+#include "allgrasp/hand/BestConfiguration.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/hand/SampleConfigurations.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/GraspOfConfiguration.hpp"
 #include "allgrasp/io/HandSummary.hpp"
 #include "allgrasp/io/HandYaml.hpp"
+#include "allgrasp/io/ObjectiveText.hpp"
+#include "allgrasp/io/PlannerJson.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/io/ViewerPage.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
@@ -179,8 +183,28 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
   return 0;
 }
 
+// A configuration's cells of a table row: each finger's joint angles and the object origin.
+std::string configuration_cells(const nlohmann::json& configuration) {
+  std::ostringstream out;
+  for (const auto& [finger, joints] : configuration["joints"].items()) {
+    out << " " << finger << " [";
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%s%8.3f", i ? " " : "", joints[i].get<double>());
+      out << v;
+    }
+    out << "]";
+  }
+  char origin[96];
+  const auto& T = configuration["object_pose"];
+  std::snprintf(origin, sizeof origin, "  o0 [%8.3f %8.3f %8.3f]", T[0][3].get<double>(),
+                T[1][3].get<double>(), T[2][3].get<double>());
+  return out.str() + origin;
+}
+
 // One row per configuration: the joint angles of each finger (in the grasp file's angle unit)
-// and the object origin in the palm frame (its length unit), from the grasp JSON.
+// and the object origin in the palm frame (its length unit), from the grasp JSON; then the
+// best configuration and the samples, where asked for.
 std::string grasp_table(const nlohmann::json& result) {
   std::ostringstream out;
   const std::string angle = result["units"]["angle"], length = result["units"]["length"];
@@ -193,21 +217,31 @@ std::string grasp_table(const nlohmann::json& result) {
     char head[64];
     std::snprintf(head, sizeof head, "#%-3d %-11s", ++k,
                   s["certified"] ? "certified" : "uncertified");
-    out << head;
-    for (const auto& [finger, joints] : s["joints"].items()) {
-      out << " " << finger << " [";
-      for (std::size_t i = 0; i < joints.size(); ++i) {
-        char v[32];
-        std::snprintf(v, sizeof v, "%s%8.3f", i ? " " : "", joints[i].get<double>());
-        out << v;
-      }
-      out << "]";
+    out << head << configuration_cells(s) << "\n";
+  }
+  if (result.contains("best")) {
+    const auto& b = result["best"];
+    out << "best " << b["objective"].get<std::string>() << " (" << b["sense"].get<std::string>()
+        << ", " << b["unit"].get<std::string>() << "): ";
+    char line[256];
+    if (b["found"]) {
+      std::snprintf(line, sizeof line, "value %.9g, bound %.9g, gap %.3g (tolerance %g), %s",
+                    b["value"].get<double>(), b["bound"].get<double>(), b["gap"].get<double>(),
+                    b["tolerance"].get<double>(), b["certified"] ? "certified" : "not certified");
+      out << line << "\n     " << configuration_cells(b) << "\n";
+    } else {
+      out << (b["complete"] ? "no configuration (complete)" : "none found (not complete)") << "\n";
     }
-    char origin[96];
-    const auto& T = s["object_pose"];
-    std::snprintf(origin, sizeof origin, "  o0 [%8.3f %8.3f %8.3f]", T[0][3].get<double>(),
-                  T[1][3].get<double>(), T[2][3].get<double>());
-    out << origin << "\n";
+  }
+  if (result.contains("samples")) {
+    const auto& samples = result["samples"];
+    out << samples.size() << " sample" << (samples.size() == 1 ? "" : "s") << "\n";
+    int n = 0;
+    for (const auto& s : samples) {
+      char head[64];
+      std::snprintf(head, sizeof head, "s%-3d component %-3d", ++n, s["component"].get<int>());
+      out << head << configuration_cells(s) << "\n";
+    }
   }
   return out.str();
 }
@@ -217,11 +251,23 @@ struct PathOptions {
   std::string csv;     // write the paths here as CSV ("" : do not)
 };
 
+// What a planner asks besides every configuration (--best, --samples).
+struct PlannerQueries {
+  std::string best;  // the objective ("": none)
+  BestOptions best_options;
+  std::size_t samples = 0;
+};
+
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
               bool sigma_given, std::optional<double> lp_productive, const std::string& json_path,
-              const PathOptions& paths, bool table, const Persistence& persistence) {
+              const PathOptions& paths, const PlannerQueries& planner, bool table,
+              const Persistence& persistence) {
   const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
+  // Read before the search, so that a bad objective is reported at once.
+  std::optional<GraspObjective> objective;
+  if (!planner.best.empty())
+    objective = parse_grasp_objective(planner.best, p.hand, p.grasp, f, "--best");
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
   options = grasp_search_options(p.hand, p.grasp, f, options);
@@ -236,8 +282,26 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   const SolutionAnalysis analysis = analyse_solutions(
       f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
       paths.spacing > 0 ? paths.spacing : options.sigma);
-  const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result),
-                               analysis, options.sigma);
+  auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result), analysis,
+                         options.sigma);
+  if (objective) {
+    BestOptions best_options = planner.best_options;
+    best_options.stop_request = &stop_signal;
+    const BestConfiguration best =
+        best_configuration(lifted, options, result, *objective, best_options);
+    json["best"] =
+        best_json(p.hand, p.grasp, f, *objective, planner.best, best, best_options.tolerance);
+    std::fprintf(stderr, "%s: best %s: %s, %ld boxes in %d rounds\n", grasp_file.c_str(),
+                 planner.best.c_str(),
+                 best.found ? (best.certified ? "certified" : "not certified")
+                            : (best.complete ? "no configuration" : "none found"),
+                 best.boxes_processed, best.rounds);
+  }
+  if (planner.samples > 0)
+    json["samples"] = samples_json(p.hand, p.grasp, f,
+                                   sample_configurations(form.system, form.system.original_count(),
+                                                         solution_boxes(result), planner.samples),
+                                   analysis.component_of);
   if (table) std::cout << grasp_table(json);
   if (!table || !json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
@@ -382,6 +446,24 @@ int main(int argc, char** argv) {
                    "arc length between the points of a curve's path (default: sigma)")
       ->check(CLI::PositiveNumber);
   grasp_cmd->add_option("--path-csv", path_options.csv, "also write the curves' paths as CSV");
+  PlannerQueries planner;
+  grasp_cmd->add_option("--best", planner.best,
+                        "also find the best configuration: nearest:NAME=VALUE[@WEIGHT],..., "
+                        "nearest:FILE.json, limits or object:X,Y,Z");
+  grasp_cmd
+      ->add_option("--best-tolerance", planner.best_options.tolerance,
+                   "stop --best once its value is within this of the proven bound")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  grasp_cmd
+      ->add_option("--best-max-boxes", planner.best_options.max_boxes,
+                   "boxes the refinement of --best may process")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  grasp_cmd
+      ->add_option("--samples", planner.samples,
+                   "also give this many configurations spread over the set")
+      ->check(CLI::NonNegativeNumber);
 
   auto* view_cmd = app.add_subcommand(
       "view", "write a self-contained HTML page that shows a grasp result (three.js, offline)");
@@ -449,7 +531,8 @@ int main(int argc, char** argv) {
     }
     if (*grasp_cmd)
       return run_grasp(grasp_file, hand_file, grasp_options, grasp_sigma->count() > 0,
-                       grasp_lp_productive, json_path, path_options, grasp_table_flag, persistence);
+                       grasp_lp_productive, json_path, path_options, planner, grasp_table_flag,
+                       persistence);
     if (*view_cmd) {
       write_output(page_path, viewer_page_from_file(view_file, three_path));
       return 0;

@@ -229,6 +229,23 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
   return out;
 }
 
+nlohmann::json configuration_json(const HandModel& hand, const Grasp& grasp,
+                                  const GraspFormulation& f, const std::vector<double>& point) {
+  const double length_unit = grasp.units.metres_per_length();
+  const double angle_unit = grasp.units.radians_per_angle();
+  std::vector<Interval> box(point.begin(), point.end());
+  const HandConfiguration c = decode_configuration(f, Box(std::move(box)));
+  nlohmann::json j;
+  j["joints"] = joints_json(hand, f, c, angle_unit);
+  j["joint_positions"] = joint_positions_json(hand, f, c, angle_unit);
+  j["object_pose"] = matrix_json(c.object_pose, length_unit);
+  if (grasp.object_in_world)
+    j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
+  const GraspResidual r = grasp_residual(hand, grasp, c);
+  j["residual"] = {{"distance", r.distance / length_unit}, {"normal_angle", r.normal_angle}};
+  return j;
+}
+
 std::string path_csv(const nlohmann::json& result) {
   std::ostringstream out;
   out.precision(12);

@@ -33,6 +33,13 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const nlohmann::json& solve_json, const SolutionAnalysis& analysis = {},
                           double limit_tolerance = 1e-3);
 
+// One configuration at a point of the formulation's variables, as the entries of "solutions"
+// without "box", "certified" and "component": "joints", "joint_positions", "object_pose",
+// "wrist_pose" (when the grasp gives T_wo) and "residual": {"distance", "normal_angle"}.
+nlohmann::json configuration_json(const HandModel& hand, const Grasp& grasp,
+                                  const GraspFormulation& formulation,
+                                  const std::vector<double>& point);
+
 // The traced paths of a grasp result as CSV (one row per path point: component, point, arc
 // length, each finger's joints in the file's angle unit, the object origin, the joints at a
 // limit), for plotting.

@@ -1,0 +1,94 @@
+// `allgrasp grasp --best` and `--samples` as a program: a malformed objective is refused before
+// the search (exit 2, one line naming --best); on the MA-I grasp with two isolated
+// configurations, nearest to the planted one (from its JSON file) returns it, certified, value
+// ~0, and --samples gives the two configurations, each refined and labelled; --table shows both.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/program_test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using allgrasp::test::read_text;
+using nlohmann::json;
+
+const std::string kMa1 = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+class BestCli : public allgrasp::test::ProgramTest {
+ protected:
+  Outcome run(const std::string& arguments) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string limit = fs::exists("/usr/bin/timeout") ? "/usr/bin/timeout 120 " : "";
+    const std::string command = limit + "'" + std::string(ALLGRASP_BINARY) + "' " + arguments +
+                                " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
+    const int raw = std::system(command.c_str());
+    Outcome r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+};
+
+TEST_F(BestCli, MalformedObjectivesAreRefusedNamingTheOption) {
+  if (!fs::exists(kMa1)) GTEST_SKIP() << "no MA-I data";
+  const std::string grasp = "grasp '" + kMa1 + "/grasp-points.yaml' --threads 1 --best ";
+  for (const std::string objective :
+       {"frobnicate", "nearest:", "nearest:ring_phi2", "nearest:ring_phi2=x",
+        "nearest:no_such_joint=3", "nearest:ring_phi2=3@-1", "object:1,2", "object:1,2,z",
+        "limits:3", "nearest:/no/such/file.json"}) {
+    const Outcome r = run(grasp + "'" + objective + "'");
+    EXPECT_EQ(r.status, 2) << objective << ": " << r.err;
+    EXPECT_NE(r.err.find("--best"), std::string::npos) << objective << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << objective << ": one line, " << r.err;
+    EXPECT_TRUE(r.out.empty()) << objective;
+  }
+}
+
+TEST_F(BestCli, NearestThePlantReturnsItAndSamplesGiveBothConfigurations) {
+  if (!fs::exists(kMa1)) GTEST_SKIP() << "no MA-I data";
+  const std::string plant = kMa1 + "/grasp-points.plant.json";
+  const fs::path result = dir_ / "result.json";
+  const Outcome r =
+      run("grasp '" + kMa1 + "/grasp-points.yaml' --threads 2 --best 'nearest:" + plant +
+          "' --samples 5 --table --json '" + result.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("best nearest:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 samples"), std::string::npos) << r.out;
+  const json j = json::parse(read_text(result));
+  const json& best = j.at("best");
+  ASSERT_TRUE(best.at("found").get<bool>());
+  EXPECT_TRUE(best.at("certified").get<bool>());
+  EXPECT_TRUE(best.at("complete").get<bool>());
+  EXPECT_EQ(best.at("sense"), "minimise");
+  EXPECT_LT(best.at("value").get<double>(), 1e-12);
+  EXPECT_LE(best.at("bound").get<double>(), best.at("value").get<double>());
+  EXPECT_LE(best.at("residual").at("equations").get<double>(), 1e-9);
+  // The planted joints, in degrees.
+  const json planted = json::parse(read_text(plant)).at("joints");
+  for (const auto& [finger, angles] : planted.items())
+    for (std::size_t q = 0; q < angles.size(); ++q)
+      EXPECT_NEAR(best.at("joints").at(finger)[q].get<double>(), angles[q].get<double>(), 1e-6)
+          << finger << " " << q;
+  const json& samples = j.at("samples");
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_NE(samples[0].at("component"), samples[1].at("component"));
+  for (const auto& s : samples) {
+    EXPECT_LE(s.at("residual").at("equations").get<double>(), 1e-9);
+    EXPECT_LT(s.at("residual").at("distance").get<double>(), 1e-9);
+  }
+}
+
+}  // namespace
