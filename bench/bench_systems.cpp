@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/DefaultSolverOptions.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/ProcessMemory.hpp"
 #include "allgrasp/system/AngleArc.hpp"
@@ -39,20 +40,21 @@ std::string expected_in_file(const fs::path& path) {
 
 int main(int argc, char** argv) {
   allgrasp::keep_freed_memory_for_reuse();
+  const SolverOptions defaults = default_solver_options(ProblemKind::kSystem);
   double time_limit = 300;
   int threads = 1;
   bool split_by_smear = false;
   bool objective_bases = true;
   bool graph_boxes = true;
   bool steepest_edge = false;
-  int square_tangents = allgrasp::SolverOptions{}.relaxation_square_tangents;
+  int square_tangents = defaults.relaxation.square_tangents;
   MinibexOptions reading;
   bool all_trigonometry_lps = false;
-  double sigma = allgrasp::SolverOptions{}.sigma;
-  double min_reduction = allgrasp::SolverOptions{}.min_reduction;
-  double lp_productive = allgrasp::SolverOptions{}.relaxation_productive_fraction;
+  double sigma = defaults.search.sigma;
+  double min_reduction = defaults.contraction.min_reduction;
+  double lp_productive = defaults.relaxation.productive_fraction;
   bool inherit_bases = true;
-  long max_open_boxes = allgrasp::SolverOptions{}.max_open_boxes;
+  long max_open_boxes = defaults.search.max_open_boxes;
   std::map<std::string, std::string> expected;
   std::vector<fs::path> files;
   for (int i = 1; i < argc; ++i) {
@@ -108,21 +110,21 @@ int main(int argc, char** argv) {
     try {
       const NormalForm form = to_normal_form(read_minibex_file(file.string(), reading));
       const LiftedSystem lifted = lift(form);
-      SolverOptions options;
-      options.time_limit = time_limit;
-      options.threads = threads;
-      options.split_by_smear = split_by_smear;
-      options.relaxation_productive_fraction = lp_productive;
-      options.relaxation_objective_bases = objective_bases;
-      options.min_reduction = min_reduction;
-      options.max_open_boxes = max_open_boxes;
-      options.inherit_objective_bases = inherit_bases;
-      options.sigma = sigma;
-      options.graph_boxes = graph_boxes;
-      options.relaxation_dantzig_pricing = !steepest_edge;
-      options.relaxation_square_tangents = square_tangents;
+      SolverOptions options = defaults;
+      options.search.time_limit = time_limit;
+      options.search.threads = threads;
+      options.splitting.by_smear = split_by_smear;
+      options.relaxation.productive_fraction = lp_productive;
+      options.relaxation.objective_bases = objective_bases;
+      options.contraction.min_reduction = min_reduction;
+      options.search.max_open_boxes = max_open_boxes;
+      options.relaxation.inherit_objective_bases = inherit_bases;
+      options.search.sigma = sigma;
+      options.certification.graph_boxes = graph_boxes;
+      options.relaxation.dantzig_pricing = !steepest_edge;
+      options.relaxation.square_tangents = square_tangents;
       // As `allgrasp solve` does.
-      if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
+      if (!all_trigonometry_lps) options.relaxation.angles = trigonometric_pairs(form.system);
       const SolveResult r = solve(lifted, options);
       const long certified = std::count_if(r.solutions.begin(), r.solutions.end(),
                                            [](const SolutionBox& s) { return s.certified; });

@@ -321,7 +321,8 @@ int main(int argc, char** argv) {
   Counts counts;
   Rng rng(seed);
   SolverOptions options;
-  options.time_limit = time_limit;  // a stopped search is counted, and checked on its open boxes
+  options.search.time_limit =
+      time_limit;  // a stopped search is counted, and checked on its open boxes
   for (long k = 0; k < systems; ++k) {
     const PlantedSystem p = planted_system(rng, max_variables);
     check_system(p, options, counts, k, verbose);

@@ -51,7 +51,7 @@ GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose) {
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     const LiftedSystem lifted = lift(to_normal_form(f.system));
     SolverOptions options;
-    options.time_limit = 120;
+    options.search.time_limit = 120;
     options = grasp_search_options(hand, p.grasp, f, options);
     const SolveResult result = solve(lifted, options);
     ++counts.tried;

@@ -76,7 +76,7 @@ inline void checkpoint_input(const std::uint8_t* data, std::size_t size) {
         lift(to_normal_form(read_minibex_file(ALLGRASP_SOURCE_DIR "/examples/planar-2r-ik.mbx"))),
         {},
         "/tmp/allgrasp-fuzz-" + std::to_string(::getpid()) + ".checkpoint"};
-    out.fingerprint = search_fingerprint(out.lifted, SolverOptions{}.sigma);
+    out.fingerprint = search_fingerprint(out.lifted, SolverOptions{}.search.sigma);
     return out;
   }();
   {  // through a file, as `allgrasp solve --resume` reads it
@@ -94,7 +94,7 @@ inline void checkpoint_input(const std::uint8_t* data, std::size_t size) {
   try {
     const SearchState state = checkpoint_from_json(json, t.fingerprint, t.lifted.size, "fuzz");
     SolverOptions options;
-    options.max_boxes = 20;  // a bounded resume: the state must be usable, not searched out
+    options.search.max_boxes = 20;  // a bounded resume: the state must be usable, not searched out
     (void)resume(t.lifted, state, options);
   } catch (const InputError&) {
   }

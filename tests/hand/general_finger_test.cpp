@@ -75,8 +75,8 @@ Solved solve_planted(const HandModel& hand, const PlantedGrasp& p, double pose_w
     variable.domain = intersect(variable.domain, Interval(x[i] - pose_width, x[i] + pose_width));
   }
   SolverOptions options;
-  options.threads = 2;
-  options.time_limit = 300;
+  options.search.threads = 2;
+  options.search.time_limit = 300;
   options = grasp_search_options(hand, p.grasp, f, options);
   const SolveResult r = solve(lift(to_normal_form(f.system)), options);
   Solved s;

@@ -55,8 +55,8 @@ void search_near_plant(const PlantedGrasp& p, double sigma, double region, int d
     for (int i : *index)
       region_box[i] = intersect(region_box[i], Interval(x[i] - region, x[i] + region));
   SolverOptions options;
-  options.sigma = sigma;
-  options.threads = 2;
+  options.search.sigma = sigma;
+  options.search.threads = 2;
   options = grasp_search_options(p.hand, p.grasp, f, options);
   Search search(lifted, options);
   search.add_open({region_box});

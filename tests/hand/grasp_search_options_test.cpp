@@ -49,12 +49,12 @@ TEST(GraspSearchOptions, SurfacesListEveryJointForTheLpsToLeaveOut) {
   const Surface s = surface_with_range(-90, 0);
   ASSERT_EQ(s.formulation.expected_dimension, 2);
   const SolverOptions o = grasp_search_options(s.hand, s.grasp, s.formulation, {});
-  EXPECT_TRUE(o.relaxation_objectives.empty());
-  ASSERT_EQ(o.relaxation_angles.size(), 16u);
+  EXPECT_TRUE(o.relaxation.objectives.empty());
+  ASSERT_EQ(o.relaxation.angles.size(), 16u);
   std::size_t k = 0;
   for (const auto& v : s.formulation.fingers)
     for (int i = 0; i < 4; ++i, ++k) {
-      const AngleVariable& a = o.relaxation_angles[k];
+      const AngleVariable& a = o.relaxation.angles[k];
       EXPECT_EQ(a.cosine, v.cosine[i]);
       EXPECT_EQ(a.sine, v.sine[i]);
       EXPECT_EQ(a.domain.lo(), s.hand.fingers[v.finger].joints[i].limits.lo());
@@ -76,7 +76,7 @@ TEST(GraspSearchOptions, TheLpsLeaveOutTheCosineOrSineTheJointsRangeAllows) {
     const FingerVariables& v = s.formulation.fingers[0];
     ASSERT_EQ(v.finger, 0) << "the grasp's first contact is no longer the hand's first finger";
     std::vector<char> objectives(s.formulation.system.original_count(), 1);
-    for (const auto& a : o.relaxation_angles)
+    for (const auto& a : o.relaxation.angles)
       leave_out_redundant_trigonometry(objectives, a.cosine, a.sine, a.domain);
     EXPECT_EQ(bool(objectives[v.cosine[1]]), cosine_lp) << lo << " " << hi;
     EXPECT_EQ(bool(objectives[v.sine[1]]), sine_lp) << lo << " " << hi;
@@ -110,9 +110,9 @@ TEST(GraspSearchOptions, IsolatedGraspsKeepEveryLp) {
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 0);
   const SolverOptions o = grasp_search_options(hand, p.grasp, f, {});
-  EXPECT_TRUE(o.relaxation_objectives.empty());
-  EXPECT_TRUE(o.relaxation_angles.empty());
-  EXPECT_EQ(o.relaxation_narrow_enough, 0);
+  EXPECT_TRUE(o.relaxation.objectives.empty());
+  EXPECT_TRUE(o.relaxation.angles.empty());
+  EXPECT_EQ(o.relaxation.narrow_enough, 0);
 }
 
 TEST(GraspSearchOptions, OnlyCurvesLeaveOutTheLpsOfNarrowVariables) {
@@ -123,12 +123,46 @@ TEST(GraspSearchOptions, OnlyCurvesLeaveOutTheLpsOfNarrowVariables) {
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   ASSERT_EQ(f.expected_dimension, 1);
   SolverOptions given;
-  given.sigma = 0.04;
-  EXPECT_DOUBLE_EQ(grasp_search_options(hand, p.grasp, f, given).relaxation_narrow_enough, 0.004);
+  given.search.sigma = 0.04;
+  EXPECT_DOUBLE_EQ(grasp_search_options(hand, p.grasp, f, given).relaxation.narrow_enough, 0.004);
   const Surface surface = surface_with_range(-90, 0);
   EXPECT_EQ(grasp_search_options(surface.hand, surface.grasp, surface.formulation, given)
-                .relaxation_narrow_enough,
+                .relaxation.narrow_enough,
             0);
+}
+
+TEST(GraspSearchOptions, KeepTheCallersSearchAndOutputAndTakeTheKindsSettings) {
+  // What `allgrasp grasp` relies on: its command line fills the search group; every setting
+  // of the other groups is the grasp kind's (default_solver_options), whatever was given.
+  Rng rng(3);
+  const HandModel hand = random_ma1_like_hand(rng);
+  const PlantedGrasp p = plant_grasp(hand, rng, 4, {paper_coupling(hand.fingers[0].name, 3, 4)});
+  const GraspFormulation f = formulate_grasp(hand, p.grasp);
+  ASSERT_EQ(grasp_problem_kind(f), ProblemKind::kGraspCurve);
+  SolverOptions given;
+  given.search.sigma = 0.03;
+  given.search.threads = 3;
+  given.search.max_boxes = 7;
+  given.search.time_limit = 9;
+  given.search.max_open_boxes = 11;
+  given.output.checkpoint_interval = 13;
+  given.relaxation.square_tangents = 9;
+  given.contraction.min_reduction = 0.5;
+  const SolverOptions o = grasp_search_options(hand, p.grasp, f, given);
+  const SolverOptions kind = default_solver_options(ProblemKind::kGraspCurve, 0.03);
+  EXPECT_EQ(o.search.sigma, 0.03);
+  EXPECT_EQ(o.search.threads, 3);
+  EXPECT_EQ(o.search.max_boxes, 7);
+  EXPECT_EQ(o.search.time_limit, 9);
+  EXPECT_EQ(o.search.max_open_boxes, 11);
+  EXPECT_EQ(o.output.checkpoint_interval, 13);
+  EXPECT_EQ(o.relaxation.square_tangents, kind.relaxation.square_tangents);
+  EXPECT_NE(o.relaxation.square_tangents, 9);
+  EXPECT_EQ(o.contraction.min_reduction, kind.contraction.min_reduction);
+  EXPECT_EQ(o.relaxation.narrow_enough, kind.relaxation.narrow_enough);
+  EXPECT_EQ(o.splitting.first_fraction, kind.splitting.first_fraction);
+  EXPECT_EQ(o.splitting.first_variables, 9u);  // the object pose
+  EXPECT_TRUE(o.contraction.problem_contractor);
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ Outcome solve_grasp(const HandModel& hand, const PlantedGrasp& p) {
   EXPECT_EQ(f.expected_dimension, 0);
   const LiftedSystem lifted = lift(to_normal_form(f.system));
   SolverOptions options;
-  options.threads = 2;
-  options.time_limit = 300;
+  options.search.threads = 2;
+  options.search.time_limit = 300;
   options = grasp_search_options(hand, p.grasp, f, options);  // as `allgrasp grasp` does
   Outcome o;
   o.result = solve(lifted, options);

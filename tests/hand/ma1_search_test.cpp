@@ -33,9 +33,9 @@ TEST(Ma1Search, GraspPointsGivesTwoCertifiedConfigurationsWithThePlant) {
   std::vector<std::vector<HandConfiguration>> answers;
   for (double sigma : {1e-6, 1e-3}) {
     SolverOptions options;
-    options.threads = 2;
-    options.sigma = sigma;
-    options.time_limit = 300;
+    options.search.threads = 2;
+    options.search.sigma = sigma;
+    options.search.time_limit = 300;
     options = grasp_search_options(hand, grasp, f, options);
     const SolveResult r = solve(lifted, options);
     ASSERT_EQ(r.status, SolveStatus::kComplete) << "sigma " << sigma;

@@ -45,7 +45,7 @@ struct Solved {
 Solved solved(const std::string& name) {
   PolynomialSystem system = read_minibex_file((systems_folder() / name).string());
   SolverOptions options;
-  options.threads = 2;
+  options.search.threads = 2;
   SolveResult result = solve(lift(to_normal_form(system)), options);
   return {std::move(system), std::move(result)};
 }

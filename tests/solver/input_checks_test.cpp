@@ -40,7 +40,7 @@ end
 )",
                                           "cyclohexan3D.mbx");
   SolverOptions options;
-  options.threads = 1;
+  options.search.threads = 1;
   const SolveResult r = solve(lift(to_normal_form(s)), options);
   EXPECT_EQ(r.status, SolveStatus::kComplete);
   ASSERT_EQ(r.solutions.size(), 16u);

@@ -133,8 +133,8 @@ TEST(KrawczykGraph, SearchCoversTheCircleWithFewLps) {
   SolveResult result[2];
   for (int graphs = 0; graphs < 2; ++graphs) {
     SolverOptions options;
-    options.sigma = 0.005;
-    options.graph_boxes = graphs == 1;
+    options.search.sigma = 0.005;
+    options.certification.graph_boxes = graphs == 1;
     result[graphs] = test::solve_system(system, options);
     const SolveResult& r = result[graphs];
     ASSERT_EQ(r.status, SolveStatus::kComplete);
@@ -147,7 +147,7 @@ TEST(KrawczykGraph, SearchCoversTheCircleWithFewLps) {
       });
       ASSERT_TRUE(covered) << "graphs " << graphs << ": (" << x << ", " << y << ") in no box";
     }
-    for (const auto& s : r.solutions) EXPECT_LT(s.box.max_width(2), options.sigma);
+    for (const auto& s : r.solutions) EXPECT_LT(s.box.max_width(2), options.search.sigma);
   }
   EXPECT_EQ(result[0].statistics.boxes_as_graphs, 0);
   EXPECT_GT(result[1].statistics.boxes_as_graphs, result[1].statistics.boxes_processed / 2);
@@ -167,7 +167,7 @@ TEST(KrawczykGraph, SearchCoversVivianisCurveThroughItsCrossing) {
   s.add_constraint({x * x + y * y + z * z - Polynomial(Interval(4.0)), Relation::kEqual, 0});
   s.add_constraint({(x - one) * (x - one) + y * y - one, Relation::kEqual, 0});
   SolverOptions options;
-  options.sigma = 0.01;
+  options.search.sigma = 0.01;
   const SolveResult r = test::solve_system(s, options);
   ASSERT_EQ(r.status, SolveStatus::kComplete);
   EXPECT_GT(r.statistics.boxes_as_graphs, 0);

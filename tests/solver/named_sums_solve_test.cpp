@@ -29,7 +29,7 @@ end)";
   ASSERT_EQ(named.size(), 7u);  // four sums named
   ASSERT_EQ(expanded.size(), 3u);
   SolverOptions options;
-  options.time_limit = 60;
+  options.search.time_limit = 60;
   const SolveResult a = test::solve_system(named, options);
   const SolveResult b = test::solve_system(expanded, options);
   ASSERT_EQ(a.status, SolveStatus::kComplete);
@@ -58,12 +58,12 @@ TEST(NamedSums, IbexDirectkinIsComplete) {
   if (!std::filesystem::is_regular_file(path, error)) GTEST_SKIP() << "no " << path;
   const PolynomialSystem system = read_minibex_file(path.string());
   SolverOptions options;
-  options.time_limit = 400;
-  options.threads = 2;
+  options.search.time_limit = 400;
+  options.search.threads = 2;
   // As `allgrasp solve` runs it: each box leaves out the LPs of a cosine or sine of its two
   // angles that the other one fixes.
-  options.relaxation_angles = system.angles();
-  ASSERT_EQ(options.relaxation_angles.size(), 2u);
+  options.relaxation.angles = system.angles();
+  ASSERT_EQ(options.relaxation.angles.size(), 2u);
   const SolveResult result = test::solve_system(system, options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);
   ASSERT_EQ(result.solutions.size(), 2u);

@@ -127,7 +127,7 @@ TEST(Overdetermined, AnExtraEquationThatCannotVanishEmptiesTheSearch) {
   system.add_constraint({Y - Polynomial(Interval(1.0)), Relation::kEqual, 0});
   system.add_constraint({X * Y - Polynomial(Interval(1.4142)), Relation::kEqual, 0});
   SolverOptions options;
-  options.time_limit = 20;
+  options.search.time_limit = 20;
   const SolveResult result = test::solve_system(system, options);
   EXPECT_EQ(result.status, SolveStatus::kComplete);
   EXPECT_TRUE(result.solutions.empty());
@@ -148,7 +148,7 @@ TEST(Overdetermined, CombinationsOfTheEquationsKeepEveryRootCertified) {
     const std::string label =
         "system " + std::to_string(k) + "\n" + test::describe_system(planted.system);
     SolverOptions options;
-    options.time_limit = 20;
+    options.search.time_limit = 20;
     const SolveResult full = test::solve_system(planted.system, options);
     ASSERT_EQ(full.status, SolveStatus::kComplete) << label;
     // The square part alone, for its roots.
@@ -195,7 +195,7 @@ TEST(Overdetermined, ExtraEquationsThroughThePlantedPointLeaveOnlyIt) {
     const std::string label =
         "system " + std::to_string(k) + "\n" + test::describe_system(planted.system);
     SolverOptions options;
-    options.time_limit = 20;
+    options.search.time_limit = 20;
     const SolveResult result = test::solve_system(planted.system, options);
     ASSERT_EQ(result.status, SolveStatus::kComplete) << label;
     EXPECT_TRUE(test::result_contains(result, planted.point)) << label;

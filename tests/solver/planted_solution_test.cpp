@@ -39,7 +39,8 @@ void check_square_result(const test::Planted& planted, const SolveResult& result
     if (test::head_contains(s.box, p)) ++holding;
     if (!s.certified) continue;
     // Narrow: a certified enclosure is a tight box around one solution.
-    EXPECT_LT(s.box.max_width(n), options.sigma) << label << ": wide certified box " << s.box;
+    EXPECT_LT(s.box.max_width(n), options.search.sigma)
+        << label << ": wide certified box " << s.box;
     // The planted point is near this enclosure only if it is in it.
     bool near = true;
     for (std::size_t i = 0; i < n; ++i)
@@ -83,7 +84,7 @@ TEST(PlantedSolution, SquareSystems) {
     o.degree = 2 + (k / 3) % 2;
     const test::Planted planted = test::planted_system(rng, o);
     SolverOptions options;
-    options.time_limit = 20;  // a guard: the test fails as "stopped" rather than hanging
+    options.search.time_limit = 20;  // a guard: the test fails as "stopped" rather than hanging
     const SolveResult result = test::solve_system(planted.system, options);
     const std::string label = "square system " + std::to_string(k);
     check_square_result(planted, result, options, label);
@@ -105,9 +106,9 @@ TEST(PlantedSolution, SquareSystemsWithTheGraspSettings) {
     o.inequalities = k % 2;
     const test::Planted planted = test::planted_system(rng, o);
     SolverOptions options;
-    options.time_limit = 20;
-    options.split_by_smear = true;
-    options.krawczyk_width = INFINITY;
+    options.search.time_limit = 20;
+    options.splitting.by_smear = true;
+    options.certification.krawczyk_width = INFINITY;
     const SolveResult result = test::solve_system(planted.system, options);
     check_square_result(planted, result, options, "grasp settings, system " + std::to_string(k));
   }
@@ -144,7 +145,7 @@ TEST(PlantedSolution, SquareSystemsWithInequalities) {
     o.inequalities = 1 + k % 2;
     const test::Planted planted = test::planted_system(rng, o);
     SolverOptions options;
-    options.time_limit = 20;
+    options.search.time_limit = 20;
     const SolveResult result = test::solve_system(planted.system, options);
     check_square_result(planted, result, options, "system with inequalities " + std::to_string(k));
   }
@@ -161,8 +162,8 @@ TEST(PlantedSolution, UnderdeterminedSystems) {
     o.half_width = 1.0;
     const test::Planted planted = test::planted_system(rng, o);
     SolverOptions options;
-    options.sigma = 0.05;
-    options.max_boxes = 4000;
+    options.search.sigma = 0.05;
+    options.search.max_boxes = 4000;
     const SolveResult result = test::solve_system(planted.system, options);
     EXPECT_FALSE(result.square);
     const std::string label = "under-determined system " + std::to_string(k);
@@ -180,7 +181,7 @@ TEST(PlantedSolution, UnderdeterminedSystems) {
     }
     for (const auto& s : result.solutions) {
       EXPECT_FALSE(s.certified) << label << ": a curve has no isolated solution";
-      EXPECT_LT(s.box.max_width(o.variables), options.sigma) << label;
+      EXPECT_LT(s.box.max_width(o.variables), options.search.sigma) << label;
     }
   }
 }
@@ -196,7 +197,7 @@ TEST(PlantedSolution, StoppedSearchKeepsEverythingOpen) {
     const test::Planted planted = test::planted_system(rng, o);
     for (long limit : {1L, 2L, 5L, 17L}) {
       SolverOptions options;
-      options.max_boxes = limit;
+      options.search.max_boxes = limit;
       const SolveResult result = test::solve_system(planted.system, options);
       EXPECT_LE(result.statistics.boxes_processed, limit);
       // Stopped exactly when boxes are left open; never "complete" with work left.
@@ -309,7 +310,7 @@ TEST(PlantedSolution, Kin1SixteenCertifiedSolutions) {
       read_minibex_file(source_file("bench/systems/kin1-6r.mbx").string());
   const NormalForm form = to_normal_form(system);
   SolverOptions options;
-  options.time_limit = 30;
+  options.search.time_limit = 30;
   const SolveResult result = solve(lift(form), options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);
   ASSERT_EQ(result.solutions.size(), 16u);
@@ -317,7 +318,7 @@ TEST(PlantedSolution, Kin1SixteenCertifiedSolutions) {
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const SolutionBox& s = result.solutions[k];
     EXPECT_TRUE(s.certified) << k;
-    EXPECT_LT(s.box.max_width(n), options.sigma) << k;
+    EXPECT_LT(s.box.max_width(n), options.search.sigma) << k;
     const Box original = test::head(s.box, n);
     for (const auto& c : system.constraints())
       EXPECT_TRUE(c.may_hold(c.polynomial.evaluate(original))) << "solution " << k;
@@ -341,7 +342,7 @@ TEST(PlantedSolution, IbexKin1AndBellido) {
     if (path.empty()) GTEST_SKIP() << "shared data not installed (" << name << ")";
     const PolynomialSystem system = read_minibex_file(path.string());
     SolverOptions options;
-    options.time_limit = 30;
+    options.search.time_limit = 30;
     const SolveResult result = test::solve_system(system, options);
     ASSERT_EQ(result.status, SolveStatus::kComplete) << name;
     EXPECT_EQ(result.solutions.size(), count) << name;
@@ -361,8 +362,8 @@ TEST(PlantedSolution, IbexCircleIsCovered) {
   if (path.empty()) GTEST_SKIP() << "shared data not installed (circle.mbx)";
   const PolynomialSystem system = read_minibex_file(path.string());
   SolverOptions options;
-  options.sigma = 0.02;
-  options.time_limit = 30;
+  options.search.sigma = 0.02;
+  options.search.time_limit = 30;
   const SolveResult result = test::solve_system(system, options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);
   EXPECT_FALSE(result.square);
@@ -381,7 +382,7 @@ TEST(PlantedSolution, IbexCircleIsCovered) {
   }
   for (const auto& sol : result.solutions) {
     EXPECT_FALSE(sol.certified);
-    EXPECT_LT(sol.box.max_width(2), options.sigma) << sol.box;
+    EXPECT_LT(sol.box.max_width(2), options.search.sigma) << sol.box;
     const Interval r = sqr(sol.box[0]) + sqr(sol.box[1]);
     EXPECT_TRUE(r.contains(1.0)) << sol.box << " does not meet the circle";
   }

@@ -38,10 +38,10 @@ TEST(ProductiveLps, SameCertifiedSolutionsWithFewerLps) {
     const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
     const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
     SolverOptions all, productive;
-    all.relaxation_productive_fraction = 0;
-    productive.relaxation_productive_fraction = 0.01;
+    all.relaxation.productive_fraction = 0;
+    productive.relaxation.productive_fraction = 0.01;
     // Five tangents: with seven only the 3R arm's two searches split the same boxes.
-    all.relaxation_square_tangents = productive.relaxation_square_tangents = 5;
+    all.relaxation.square_tangents = productive.relaxation.square_tangents = 5;
     const SolveResult a = solve(lifted, all), b = solve(lifted, productive);
     expect_same_solutions(a, b, file);
     if (a.statistics.boxes_processed == b.statistics.boxes_processed) {
@@ -56,15 +56,15 @@ TEST(InheritedBases, SameCertifiedSolutionsWithFewerPivots) {
   // The halves of a split box start their LPs from the bases the box's LPs ended in: on the 6R
   // and the 3-RPR platform, one thread and two, fewer simplex pivots per LP than from the
   // worker's last LP of each objective, and the same certified solutions. With no room for
-  // the bases (SolverOptions::inherited_bases_budget 0), exactly the LPs without them.
+  // the bases (SolverOptions::Relaxation::inherited_bases_budget 0), exactly the LPs without them.
   for (const char* name :
        {"/bench/systems/kin1-6r.mbx", "/bench/systems/planar-3rpr-forward-kinematics.mbx"}) {
     const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
     const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
     for (int threads : {1, 2}) {
       SolverOptions last, inherited;
-      last.inherit_objective_bases = false;
-      last.threads = inherited.threads = threads;
+      last.relaxation.inherit_objective_bases = false;
+      last.search.threads = inherited.search.threads = threads;
       const SolveResult a = solve(lifted, last), b = solve(lifted, inherited);
       expect_same_solutions(a, b, file);
       ASSERT_GT(a.statistics.lp_solved, 0) << file;
@@ -75,9 +75,9 @@ TEST(InheritedBases, SameCertifiedSolutionsWithFewerPivots) {
     }
     // No room for any bases (budget 0): one thread does exactly the LPs without them.
     SolverOptions last, no_room;
-    last.inherit_objective_bases = false;
-    last.threads = no_room.threads = 1;
-    no_room.inherited_bases_budget = 0;
+    last.relaxation.inherit_objective_bases = false;
+    last.search.threads = no_room.search.threads = 1;
+    no_room.relaxation.inherited_bases_budget = 0;
     const SolveResult a = solve(lifted, last), b = solve(lifted, no_room);
     EXPECT_EQ(a.statistics.lp_solved, b.statistics.lp_solved) << file;
     EXPECT_EQ(a.statistics.lp_pivots, b.statistics.lp_pivots) << file;
@@ -224,7 +224,7 @@ TEST(RelaxationAngles, SameCertifiedSolutionsWithFewerLps) {
   const PolynomialSystem system = read_minibex(kTwoLinkArm);
   const LiftedSystem lifted = lift(to_normal_form(system));
   SolverOptions all, per_box;
-  per_box.relaxation_angles = system.angles();
+  per_box.relaxation.angles = system.angles();
   const SolveResult a = solve(lifted, all), b = solve(lifted, per_box);
   EXPECT_EQ(a.solutions.size(), 2u);
   expect_same_solutions(a, b, "two-link arm");
@@ -237,8 +237,8 @@ TEST(SquareTangents, SameCertifiedSolutionsWithThreeOrSeven) {
     const std::string file = std::string(ALLGRASP_SOURCE_DIR) + name;
     const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
     SolverOptions three, seven;
-    three.relaxation_square_tangents = 3;
-    seven.relaxation_square_tangents = 7;
+    three.relaxation.square_tangents = 3;
+    seven.relaxation.square_tangents = 7;
     expect_same_solutions(solve(lifted, three), solve(lifted, seven), file);
   }
   LinearRelaxationContractor::Options options;

@@ -92,8 +92,8 @@ TEST(RigorousBound, ContractorSearch) {
 }
 
 // The same at the level of the whole solver: square linear systems (plus an inequality active
-// at the planted solution); rigorous_bounds = false makes solve() miss the solution on some of
-// them, the default never does.
+// at the planted solution); relaxation.rigorous_bounds = false makes solve() miss the solution on
+// some of them, the default never does.
 TEST(RigorousBound, SolverSearch) {
   Rng rng(4711);
   int lost = 0, tried = 0;
@@ -102,13 +102,13 @@ TEST(RigorousBound, SolverSearch) {
     const Instance instance = badly_scaled_instance(rng, true);
     const LiftedSystem lifted = lift(to_normal_form(instance.system));
     SolverOptions options;
-    options.max_boxes = 5000;
+    options.search.max_boxes = 5000;
     const SolveResult rigorous = solve(lifted, options);
     ASSERT_TRUE(test::result_contains(rigorous, instance.point, true))
         << "case " << k << ": the rigorous solver lost " << test::describe_point(instance.point)
         << "\n"
         << test::describe_system(instance.system);
-    options.rigorous_bounds = false;
+    options.relaxation.rigorous_bounds = false;
     const SolveResult unsafe = solve(lifted, options);
     if (!test::result_contains(unsafe, instance.point, true)) {
       ++lost;

@@ -30,7 +30,7 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
 void expect_same_solutions(const std::string& file) {
   const LiftedSystem lifted = lift(to_normal_form(read_minibex_file(file)));
   SolverOptions one, many;
-  many.threads = 3;  // more workers than cores: contention on the queue is exercised too
+  many.search.threads = 3;  // more workers than cores: contention on the queue is exercised too
   const SolveResult a = solve(lifted, one), b = solve(lifted, many);
   ASSERT_EQ(a.status, SolveStatus::kComplete);
   ASSERT_EQ(b.status, SolveStatus::kComplete);
@@ -59,8 +59,8 @@ TEST(Threads, StoppedSearchKeepsEveryOpenBox) {
   const LiftedSystem lifted = lift(to_normal_form(
       read_minibex_file(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx")));
   SolverOptions options;
-  options.threads = 2;
-  options.max_boxes = 5;
+  options.search.threads = 2;
+  options.search.max_boxes = 5;
   const SolveResult r = solve(lifted, options);
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   EXPECT_FALSE(r.open_boxes.empty());
@@ -81,17 +81,17 @@ TEST(Threads, CheckpointsWhileWorkersRunResumeToTheSameSolutions) {
   const LiftedSystem lifted = lift(to_normal_form(
       read_minibex_file(std::string(ALLGRASP_SOURCE_DIR) + "/bench/systems/kin1-6r.mbx")));
   SolverOptions options;
-  options.threads = 3;
-  options.checkpoint_interval = 0.01;
+  options.search.threads = 3;
+  options.output.checkpoint_interval = 0.01;
   std::vector<SearchState> states;
-  options.checkpoint = [&](const SearchState& state) { states.push_back(state); };
+  options.output.checkpoint = [&](const SearchState& state) { states.push_back(state); };
   const SolveResult full = solve(lifted, options);
   ASSERT_EQ(full.status, SolveStatus::kComplete);
   ASSERT_GE(states.size(), 2u);  // the first, before any work, and the last
   EXPECT_EQ(states.front().open_boxes.size(), 1u);
   EXPECT_TRUE(states.back().open_boxes.empty());
   SolverOptions again;
-  again.threads = 2;
+  again.search.threads = 2;
   for (const std::size_t k : {std::size_t{0}, states.size() / 2, states.size() - 1}) {
     const SolveResult r = resume(lifted, states[k], again);
     ASSERT_EQ(r.status, SolveStatus::kComplete);

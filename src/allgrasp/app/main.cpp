@@ -23,6 +23,7 @@
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/io/ViewerPage.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/DefaultSolverOptions.hpp"
 #include "allgrasp/solver/DistributedSearch.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/ProcessMemory.hpp"
@@ -120,11 +121,11 @@ struct Persistence {
 // input errors it raises (no constraints, an unbounded variable) naming the file they come from.
 SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, SolverOptions options,
                         const Persistence& persistence) {
-  const std::string fingerprint = search_fingerprint(lifted, options.sigma);
-  options.stop_request = &stop_signal;
-  options.checkpoint_interval = persistence.interval;
+  const std::string fingerprint = search_fingerprint(lifted, options.search.sigma);
+  options.search.stop_request = &stop_signal;
+  options.output.checkpoint_interval = persistence.interval;
   if (!persistence.checkpoint.empty())
-    options.checkpoint = [&](const SearchState& state) {
+    options.output.checkpoint = [&](const SearchState& state) {
       write_checkpoint(persistence.checkpoint, state, fingerprint, lifted.size);
     };
   install_stop_handlers();
@@ -156,9 +157,9 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
   // No LPs on a cosine its sine fixes over the box's arc of the angle (or the reverse), judged
   // box by box: propagation bounds it from the other (docs/benchmarks.md, "Trigonometric LPs
   // left out").
-  if (!setup.all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
+  if (!setup.all_trigonometry_lps) options.relaxation.angles = trigonometric_pairs(form.system);
   const bool terminal = isatty(STDERR_FILENO);
-  if (terminal) options.progress = print_progress;
+  if (terminal) options.output.progress = print_progress;
   const SolveResult result = solve_input(file, lifted, options, persistence);
   if (!leading()) return 0;
   auto json = solution_json(form.system, result);
@@ -222,22 +223,22 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
               const PathOptions& paths, bool table, const Persistence& persistence) {
   const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
-  // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
-  if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
+  if (!sigma_given)
+    options.search.sigma = default_solver_options(grasp_problem_kind(f)).search.sigma;
   options = grasp_search_options(p.hand, p.grasp, f, options);
-  if (lp_productive) options.relaxation_productive_fraction = *lp_productive;
+  if (lp_productive) options.relaxation.productive_fraction = *lp_productive;
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
-  if (isatty(STDERR_FILENO)) options.progress = print_progress;
+  if (isatty(STDERR_FILENO)) options.output.progress = print_progress;
   const SolveResult result = solve_input(grasp_file, lifted, options, persistence);
   if (!leading()) return 0;
   // A curve's points every box width by default: as fine as the cover resolves it. A joint
   // counts as at its limit within one box width (the cover's resolution of cosine and sine).
   const SolutionAnalysis analysis = analyse_solutions(
       f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
-      paths.spacing > 0 ? paths.spacing : options.sigma);
+      paths.spacing > 0 ? paths.spacing : options.search.sigma);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result),
-                               analysis, options.sigma);
+                               analysis, options.search.sigma);
   if (table) std::cout << grasp_table(json);
   if (!table || !json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
@@ -272,44 +273,46 @@ int main(int argc, char** argv) {
       "solver for polynomial systems"};
   app.require_subcommand(1);
 
-  SolverOptions options;
+  SolverOptions options = default_solver_options(ProblemKind::kSystem);
   std::string file, json_path;
   bool table = false;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  options.threads = cores;
+  options.search.threads = cores;
   auto* solve_cmd =
       app.add_subcommand("solve", "find every real solution of a Minibex system in its domain");
   solve_cmd->add_option("system", file, "the system (.mbx / .bch, Minibex)")->required();
-  solve_cmd->add_option("--sigma", options.sigma, "width of solution boxes")
+  solve_cmd->add_option("--sigma", options.search.sigma, "width of solution boxes")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   solve_cmd
-      ->add_option("--min-reduction", options.min_reduction,
+      ->add_option("--min-reduction", options.contraction.min_reduction,
                    "shrink again while a pass narrows a variable by this fraction")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--json", json_path, "write the result here instead of standard output");
   solve_cmd
-      ->add_option("--max-boxes", options.max_boxes, "stop after this many boxes (0: no limit)")
+      ->add_option("--max-boxes", options.search.max_boxes,
+                   "stop after this many boxes (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   solve_cmd
-      ->add_option("--time-limit", options.time_limit, "stop after this many seconds (0: no limit)")
+      ->add_option("--time-limit", options.search.time_limit,
+                   "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   solve_cmd
-      ->add_option("--lp-productive", options.relaxation_productive_fraction, kLpProductiveHelp)
+      ->add_option("--lp-productive", options.relaxation.productive_fraction, kLpProductiveHelp)
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd
-      ->add_option("--square-tangents", options.relaxation_square_tangents,
+      ->add_option("--square-tangents", options.relaxation.square_tangents,
                    "tangent cuts under each square in the LPs: at the bounds and evenly between "
                    "(more tighten wide squares, at the price of larger LPs)")
       ->capture_default_str()
       ->check(CLI::Range(2, 64));
-  solve_cmd->add_flag("--split-by-smear", options.split_by_smear,
+  solve_cmd->add_flag("--split-by-smear", options.splitting.by_smear,
                       "split the variable with the largest relative smear, not the widest");
   solve_cmd->add_flag("--table", table,
                       "print a table of the solutions (angles in radians) instead of JSON");
-  solve_cmd->add_option("--threads", options.threads, "worker threads (default: all cores)")
+  solve_cmd->add_option("--threads", options.search.threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   SolveSetup setup;
   bool expand_powered_sums = false;
@@ -349,28 +352,31 @@ int main(int argc, char** argv) {
       ->required();
 
   auto* grasp_cmd = app.add_subcommand("grasp", "find every hand configuration realising a grasp");
+  // The search group only (sigma, workers, limits): run_grasp adds the grasp kind's settings.
   SolverOptions grasp_options;
-  grasp_options.threads = cores;
+  grasp_options.search.threads = cores;
   grasp_cmd->add_option("grasp", grasp_file, "the grasp (YAML)")->required();
   grasp_cmd->add_option("--hand", hand_file, "the hand (YAML); default: the grasp file's 'hand:'");
   auto* grasp_sigma = grasp_cmd
-                          ->add_option("--sigma", grasp_options.sigma,
+                          ->add_option("--sigma", grasp_options.search.sigma,
                                        "width of solution boxes (default: from the dimension)")
                           ->check(CLI::PositiveNumber);
-  grasp_cmd->add_option("--threads", grasp_options.threads, "worker threads (default: all cores)")
+  grasp_cmd
+      ->add_option("--threads", grasp_options.search.threads, "worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   grasp_cmd->add_option("--json", json_path, "write the result here instead of standard output");
   bool grasp_table_flag = false;
   grasp_cmd->add_flag("--table", grasp_table_flag,
                       "print a table of the configurations instead of JSON (JSON still to --json)");
-  grasp_cmd->add_option("--max-boxes", grasp_options.max_boxes, "stop after this many boxes")
+  grasp_cmd->add_option("--max-boxes", grasp_options.search.max_boxes, "stop after this many boxes")
       ->check(CLI::NonNegativeNumber);
-  grasp_cmd->add_option("--time-limit", grasp_options.time_limit, "stop after this many seconds")
+  grasp_cmd
+      ->add_option("--time-limit", grasp_options.search.time_limit, "stop after this many seconds")
       ->check(CLI::NonNegativeNumber);
   std::optional<double> grasp_lp_productive;
   char grasp_productive[32];
   std::snprintf(grasp_productive, sizeof grasp_productive, "%g",
-                allgrasp::kGraspProductiveFraction);
+                default_solver_options(ProblemKind::kIsolatedGrasp).relaxation.productive_fraction);
   grasp_cmd
       ->add_option("--lp-productive", grasp_lp_productive,
                    std::string(kLpProductiveHelp) + "; default " + grasp_productive + " for grasps")
@@ -394,7 +400,7 @@ int main(int argc, char** argv) {
   for (auto* command : {solve_cmd, grasp_cmd}) {
     SolverOptions& o = command == solve_cmd ? options : grasp_options;
     command
-        ->add_option("--max-open-boxes", o.max_open_boxes,
+        ->add_option("--max-open-boxes", o.search.max_open_boxes,
                      "above this many open boxes, search depth-first so that they stop growing")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);

@@ -4,18 +4,19 @@
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/HandModel.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/DefaultSolverOptions.hpp"
 
 namespace allgrasp {
 
-// SolverOptions::relaxation_productive_fraction for grasps (docs/benchmarks.md, "Grasp settings").
-inline constexpr double kGraspProductiveFraction = 0.01;
-// SolverOptions::min_reduction for grasps (docs/benchmarks.md, "Grasp settings").
-inline constexpr double kGraspMinReduction = 0.1;
+// Isolated configurations, curves or surfaces, by the formulation's expected dimension.
+ProblemKind grasp_problem_kind(const GraspFormulation& formulation);
 
-// `options` with the grasp's search strategy: each finger's inverse kinematics as a contractor
-// (FingerInverseKinematics), splits on the object pose first (the joints follow from it),
-// Krawczyk on every box. The contractor keeps its own copy of the constants it needs.
+// The grasp's search: the settings of its kind (default_solver_options at the given sigma)
+// with the caller's search and output groups, and the grasp's own data: each finger's inverse
+// kinematics as a contractor (FingerInverseKinematics), the object pose split first (the
+// joints follow from it) and, for curves and surfaces, the joints whose cosine's or sine's LPs
+// may go. The contractor keeps its own copy of the constants it needs.
 SolverOptions grasp_search_options(const HandModel& hand, const Grasp& grasp,
-                                   const GraspFormulation& formulation, SolverOptions options);
+                                   const GraspFormulation& formulation, const SolverOptions& given);
 
 }  // namespace allgrasp

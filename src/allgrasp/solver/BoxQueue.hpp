@@ -1,7 +1,7 @@
 // The open boxes of a search. Taking the oldest box (breadth-first) hands workers and ranks
 // wide, independent subtrees; taking the newest (depth-first) keeps the number of open boxes
 // proportional to the depth of the search rather than its width, so the search takes the
-// newest once the queue is long (SolverOptions::max_open_boxes).
+// newest once the queue is long (SolverOptions::Search::max_open_boxes).
 //
 // A box split from another may carry the LP bases its parent's objectives ended in, shared by
 // the two halves: whichever worker takes it starts its LPs from there (SharedSearch).

@@ -77,7 +77,8 @@ class SharedSearch {
   // Workers give up their current box as soon as possible (stop() or the stop request).
   bool abandoning() const {
     return abandon_.load(std::memory_order_relaxed) ||
-           (options_.stop_request && options_.stop_request->load(std::memory_order_relaxed));
+           (options_.search.stop_request &&
+            options_.search.stop_request->load(std::memory_order_relaxed));
   }
 
   void add_open(std::vector<Box> boxes) {
@@ -124,15 +125,15 @@ class SharedSearch {
         return std::nullopt;
       }
       if (!queue_.empty()) {
-        if ((options_.max_boxes > 0 && processed_ >= options_.max_boxes) ||
-            (options_.time_limit > 0 && elapsed() > options_.time_limit)) {
+        if ((options_.search.max_boxes > 0 && processed_ >= options_.search.max_boxes) ||
+            (options_.search.time_limit > 0 && elapsed() > options_.search.time_limit)) {
           stopped_ = true;
           wake_.notify_all();
           return std::nullopt;
         }
         ++busy_;
         ++processed_;
-        const bool deep = static_cast<long>(queue_.size()) > options_.max_open_boxes;
+        const bool deep = static_cast<long>(queue_.size()) > options_.search.max_open_boxes;
         OpenBox entry = pop(deep);
         in_flight_[worker] = entry.box;
         return entry;
@@ -210,12 +211,12 @@ class SharedSearch {
 
   // Progress for a display, at most four times a second (any worker may call it).
   void report_progress() {
-    if (!options_.progress) return;
+    if (!options_.output.progress) return;
     std::lock_guard<std::mutex> lock(mutex_);
     const double now = elapsed();
     if (now - last_report_ < 0.25) return;
     last_report_ = now;
-    options_.progress(statistics_locked());
+    options_.output.progress(statistics_locked());
   }
 
   void start();
@@ -297,7 +298,8 @@ class SharedSearch {
       if (b) r.open_boxes.push_back(head(*b, system_.form_count));
     for (const auto& c : certificates_) r.solutions.push_back({c.enclosure, true});
     std::vector<Box> loose = uncertified_;
-    if (options_.merge_uncertified && square) loose = merge_touching(std::move(loose));
+    if (options_.certification.merge_uncertified && square)
+      loose = merge_touching(std::move(loose));
     for (auto& b : loose) r.solutions.push_back({std::move(b), false});
     r.statistics = statistics_locked();
     r.statistics.solutions = static_cast<long>(r.solutions.size());
@@ -312,7 +314,8 @@ class SharedSearch {
   std::shared_ptr<const ObjectiveBases> share_within_budget(ObjectiveBases bases) {
     std::size_t bytes = 0;
     for (const auto& b : bases) bytes += b.size();
-    if (bytes == 0 || live_bases_bytes_->load() + bytes > options_.inherited_bases_budget)
+    if (bytes == 0 ||
+        live_bases_bytes_->load() + bytes > options_.relaxation.inherited_bases_budget)
       return nullptr;
     *live_bases_bytes_ += bytes;
     auto counter = live_bases_bytes_;
@@ -372,8 +375,8 @@ class SharedSearch {
   std::condition_variable wake_, ended_;
   BoxQueue queue_;
   // The bytes of the LP bases split boxes handed to their halves that are still alive, at
-  // most SolverOptions::inherited_bases_budget. Shared with the bases' deleters, which may run
-  // after the search.
+  // most SolverOptions::Relaxation::inherited_bases_budget. Shared with the bases' deleters, which
+  // may run after the search.
   std::shared_ptr<std::atomic<std::size_t>> live_bases_bytes_ =
       std::make_shared<std::atomic<std::size_t>>(0);
   std::vector<std::optional<Box>> in_flight_;  // per worker: the box it works on
@@ -397,15 +400,15 @@ namespace {
 // The LP contractor's settings among the solver's, by name (several are flags alike).
 LinearRelaxationContractor::Options relaxation_options(const SolverOptions& options) {
   LinearRelaxationContractor::Options o;
-  o.rigorous = options.rigorous_bounds;
-  o.warm_start = options.warm_start_relaxation;
-  o.productive_fraction = options.relaxation_productive_fraction;
-  o.objective_bases = options.relaxation_objective_bases;
-  o.dantzig_pricing = options.relaxation_dantzig_pricing;
-  o.objectives = options.relaxation_objectives;
-  o.angles = options.relaxation_angles;
-  o.square_tangents = options.relaxation_square_tangents;
-  o.narrow_enough = options.relaxation_narrow_enough;
+  o.rigorous = options.relaxation.rigorous_bounds;
+  o.warm_start = options.relaxation.warm_start;
+  o.productive_fraction = options.relaxation.productive_fraction;
+  o.objective_bases = options.relaxation.objective_bases;
+  o.dantzig_pricing = options.relaxation.dantzig_pricing;
+  o.objectives = options.relaxation.objectives;
+  o.angles = options.relaxation.angles;
+  o.square_tangents = options.relaxation.square_tangents;
+  o.narrow_enough = options.relaxation.narrow_enough;
   return o;
 }
 
@@ -422,7 +425,8 @@ class SearchWorker {
         relaxation_(system, relaxation_options(options)),
         krawczyk_(shared.krawczyk()),
         projector_(shared.projector()),
-        problem_(options.problem_contractor ? options.problem_contractor() : nullptr),
+        problem_(options.contraction.problem_contractor ? options.contraction.problem_contractor()
+                                                        : nullptr),
         domain_(system.form.system.domain()),
         shared_(shared),
         index_(index) {}
@@ -437,7 +441,7 @@ class SearchWorker {
       // The halves of a box split after its LPs start theirs from the bases these ended in,
       // whichever worker takes them and whenever.
       if (outcome.kind == Outcome::kSplit && now.lp_solved > reported_.lp_solved &&
-          options_.relaxation_objective_bases && options_.inherit_objective_bases)
+          options_.relaxation.objective_bases && options_.relaxation.inherit_objective_bases)
         outcome.bases = relaxation_.box_bases();
       const LinearRelaxationStatistics delta = now - reported_;
       reported_ = now;
@@ -478,13 +482,14 @@ class SearchWorker {
         try_certify(box);
         if (inside_certified(box)) return true;
       }
-      if (options_.use_linear_relaxation) {
+      if (options_.relaxation.enabled) {
         relaxation_.contract(box);
         if (box.is_empty()) return true;
       }
       if (narrow_as_graph(box)) return true;
       if (solution_box_already(box)) return true;
-      if (relative_reduction(before, box, system_.original_count) < options_.min_reduction)
+      if (relative_reduction(before, box, system_.original_count) <
+          options_.contraction.min_reduction)
         return true;
     }
     return true;
@@ -496,7 +501,7 @@ class SearchWorker {
   // without the check leaves stray one-box components beside the set (docs/benchmarks.md,
   // "Solution boxes seen by Gauss-Newton"). Square systems go on: a pass may certify.
   bool solution_box_already(const Box& box) const {
-    if (krawczyk_.applies() || !(box.max_width(system_.original_count) < options_.sigma))
+    if (krawczyk_.applies() || !(box.max_width(system_.original_count) < options_.search.sigma))
       return false;
     const auto p = projector_.project(head(box, system_.form_count).midpoint(), 20);
     if (!p.converged || !projector_.admissible(p.point, 1e-9)) return false;
@@ -527,10 +532,10 @@ class SearchWorker {
   // Small enough for Newton and Krawczyk to be worth a try (cheap next to an LP pass).
   bool krawczyk_small_enough(const Box& box) const {
     return krawczyk_.contracts() &&
-           relative_width(box, system_.form_count) < options_.krawczyk_width;
+           relative_width(box, system_.form_count) < options_.certification.krawczyk_width;
   }
   bool certifiable(const Box& box) const {
-    return options_.certify && krawczyk_.applies() && krawczyk_small_enough(box);
+    return options_.certification.enabled && krawczyk_.applies() && krawczyk_small_enough(box);
   }
 
   // Under-determined systems: once K proves the solutions in the box a graph over some of its
@@ -539,7 +544,8 @@ class SearchWorker {
   // names them then.
   bool narrow_as_graph(Box& box) {
     graph_parameters_.clear();
-    if (!options_.graph_boxes || krawczyk_.applies() || !krawczyk_small_enough(box)) return false;
+    if (!options_.certification.graph_boxes || krawczyk_.applies() || !krawczyk_small_enough(box))
+      return false;
     const auto graph = krawczyk_.certify_graph(head(box, system_.form_count));
     if (!graph) return false;
     for (int j : graph->parameters)
@@ -586,26 +592,27 @@ class SearchWorker {
     if (!narrow_as_graph(box) && !shrink(box)) return {Outcome::kAbandoned, {}, {}};
     const bool graph = !graph_parameters_.empty();
     if (box.is_empty() || inside_certified(box)) return {Outcome::kDiscarded, {}, {}, graph};
-    if (box.max_width(system_.original_count) < options_.sigma)
+    if (box.max_width(system_.original_count) < options_.search.sigma)
       return {Outcome::kSolution, head(box, system_.form_count), {}, graph};
     // A graph's widest parameter; otherwise the preferred variables first, all originals once
-    // those are narrower than split_first_fraction times sigma.
+    // those are narrower than splitting.first_fraction times sigma.
     int split = -1;
     for (int j : graph_parameters_)
-      if (box[j].width() >= 1e-3 * options_.sigma &&
+      if (box[j].width() >= 1e-3 * options_.search.sigma &&
           (split < 0 || box[j].width() > box[split].width()))
         split = j;
-    const std::size_t first = options_.split_first > 0
-                                  ? std::min(options_.split_first, system_.original_count)
-                                  : system_.original_count;
-    if (split < 0 && options_.split_by_smear) {
+    const std::size_t first =
+        options_.splitting.first_variables > 0
+            ? std::min(options_.splitting.first_variables, system_.original_count)
+            : system_.original_count;
+    if (split < 0 && options_.splitting.by_smear) {
       split = krawczyk_.largest_smear(box, first);
       // A variable narrower than sigma cannot be the one to split (it would never end).
-      if (split >= 0 && !(box[split].width() >= options_.sigma)) split = -1;
+      if (split >= 0 && !(box[split].width() >= options_.search.sigma)) split = -1;
     }
     if (split < 0) {
       split = static_cast<int>(box.widest(first));
-      if (!(box[split].width() >= options_.split_first_fraction * options_.sigma))
+      if (!(box[split].width() >= options_.splitting.first_fraction * options_.search.sigma))
         split = static_cast<int>(box.widest(system_.original_count));
     }
     auto [left, right] = box.bisect(split);
@@ -637,7 +644,7 @@ SharedSearch::SharedSearch(const LiftedSystem& system, const SolverOptions& opti
       projector_(system.form.system),
       wait_for_work_(wait_for_work),
       start_(std::chrono::steady_clock::now()) {
-  const int threads = std::max(1, options.threads);
+  const int threads = std::max(1, options.search.threads);
   in_flight_.resize(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t)
     workers_.push_back(
@@ -704,19 +711,20 @@ namespace {
 SolveResult run_to_end(SharedSearch& shared, const SolverOptions& options) {
   // A first checkpoint before any work: a folder it cannot be written to is an error at once,
   // not after the search (whose result would then be lost with it).
-  if (options.checkpoint) options.checkpoint(shared.snapshot());
+  if (options.output.checkpoint) options.output.checkpoint(shared.snapshot());
   shared.start();
   try {
-    const double interval = options.checkpoint ? std::max(0.01, options.checkpoint_interval) : 1;
+    const double interval =
+        options.output.checkpoint ? std::max(0.01, options.output.checkpoint_interval) : 1;
     while (!shared.wait_for_end(interval))
-      if (options.checkpoint) options.checkpoint(shared.snapshot());
+      if (options.output.checkpoint) options.output.checkpoint(shared.snapshot());
   } catch (...) {
     shared.stop();
     shared.join();
     throw;
   }
   shared.join();
-  if (options.checkpoint) options.checkpoint(shared.snapshot());
+  if (options.output.checkpoint) options.output.checkpoint(shared.snapshot());
   return shared.result();
 }
 

@@ -16,85 +16,97 @@
 
 namespace allgrasp {
 
+struct SolverStatistics;
+struct SearchState;
+
+// The solver's settings, by concern. The member initializers are the settings of Minibex
+// systems (`allgrasp solve`); default_solver_options (DefaultSolverOptions.hpp) gives every
+// kind of problem its own, in one place, and says why.
 struct SolverOptions {
-  double sigma = 1e-6;  // solution boxes: original variables narrower than this
-  // Another shrink pass while a pass narrows a variable by this fraction: with tight cuts under
-  // the squares further passes pay on the Minibex benchmarks; grasps keep kGraspMinReduction.
-  // Measured in docs/benchmarks.md, "Another pass (min-reduction)".
-  double min_reduction = 0.03;
-  long max_boxes = 0;     // stop after this many boxes (0: no limit)
-  int threads = 1;        // workers over one shared box queue, each with its own LP
-  double time_limit = 0;  // seconds (0: no limit)
-  // Below this many open boxes workers take the oldest (widest) box, which spreads independent
-  // subtrees over workers and ranks; above it the newest (depth-first), so the queue stops
-  // growing.
-  long max_open_boxes = 100000;
-  // Set (by a signal handler, say) to stop: workers abandon their boxes back to the queue.
-  const std::atomic<bool>* stop_request = nullptr;
-  // Called every checkpoint_interval seconds, and once at the end, with a state from which
-  // the search can continue (every open box, also those in workers, and every solution).
-  std::function<void(const struct SearchState&)> checkpoint;
-  double checkpoint_interval = 5;
-  bool use_linear_relaxation = true;
-  // LinearRelaxationContractor::Options::warm_start (grasps set it).
-  bool warm_start_relaxation = false;
-  // LinearRelaxationContractor::Options::objective_bases.
-  bool relaxation_objective_bases = true;
-  // The two halves of a split box start each objective's LP from the basis it ended in on
-  // that box (SharedSearch's queue carries them), instead of from wherever the worker's last
-  // LP of that objective ended.
-  bool inherit_objective_bases = true;
-  // At most this many bytes of such bases alive at once (queued, or with a worker); beyond,
-  // the halves start as if inherit_objective_bases were off (docs/benchmarks.md, "LP bases").
-  std::size_t inherited_bases_budget = std::size_t{256} << 20;
-  // LinearRelaxationContractor::Options::dantzig_pricing: as fast as steepest edge or faster on
-  // every benchmark, since warm-started LPs take few pivots (docs/benchmarks.md, "Dantzig
-  // pricing").
-  bool relaxation_dantzig_pricing = true;
-  // LinearRelaxationContractor::Options::objectives: per original variable, whether the LPs
-  // minimise and maximise it (empty: all; grasps leave out joint cosines or sines).
-  std::vector<char> relaxation_objectives;
-  // LinearRelaxationContractor::Options::angles: angles whose cosine's or sine's LPs each box
-  // may leave out (solve passes the system's angles; grasps with curves or surfaces their
-  // joints).
-  std::vector<AngleVariable> relaxation_angles;
-  // LinearRelaxationContractor::Options::square_tangents: the Minibex benchmarks' squares are
-  // wide, and seven cuts save more boxes than their larger LPs cost; grasps keep 3
-  // (docs/benchmarks.md, "Tangents under squares").
-  int relaxation_square_tangents = 7;
-  // LinearRelaxationContractor::Options::narrow_enough.
-  double relaxation_narrow_enough = 0;
-  // LinearRelaxationContractor::Options::productive_fraction: after a box's first LP pass, only
-  // the LPs that narrowed their bound by this fraction of its width run again. An LP that
-  // barely moved its bound seldom moves it later; grasps gain most at kGraspProductiveFraction
-  // (docs/benchmarks.md, "Productive LPs").
-  double relaxation_productive_fraction = 1e-3;
-  bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
-  bool certify = true;          // Krawczyk certification of isolated solutions
-  // Relative width of a box below which Krawczyk contraction, Newton and certification are
-  // tried (square systems). Small by default: on large boxes they seldom pay for themselves
-  // (docs/benchmarks.md, "Krawczyk before the LPs, iterated"). Problems whose solutions Newton
-  // reaches from far (grasps) set it to infinity.
-  double krawczyk_width = 0.05;
-  // Split the original variable with the largest relative smear (KrawczykOperator::
-  // largest_smear) instead of the widest one.
-  bool split_by_smear = false;
-  // Problem knowledge the equations do not convey well: one contractor per worker, made by
-  // this factory, run after propagation in every shrink pass (e.g. a hand's inverse
-  // kinematics over the object pose).
-  std::function<std::unique_ptr<Contractor>()> problem_contractor;
-  // Split among the first `split_first` original variables while one of them is at least
-  // split_first_fraction times sigma wide (split_first 0: among all), e.g. the object pose
-  // when the joints follow from it (and move several times as far).
-  std::size_t split_first = 0;
-  double split_first_fraction = 1;
-  // Under-determined systems: boxes whose solutions K proves a graph over some of the original
-  // variables are narrowed by K and split along those, without LPs.
-  bool graph_boxes = true;
-  // Merge touching uncertified solution boxes of a square system into one (a singular root).
-  bool merge_uncertified = true;
-  // Called now and then with the running statistics (progress display).
-  std::function<void(const struct SolverStatistics&)> progress;
+  // What is searched for, and when to stop: the caller's choices (the command line's).
+  struct Search {
+    double sigma = 1e-6;    // solution boxes: original variables narrower than this
+    long max_boxes = 0;     // stop after this many boxes (0: no limit)
+    double time_limit = 0;  // seconds (0: no limit)
+    // Set (by a signal handler, say) to stop: workers abandon their boxes back to the queue.
+    const std::atomic<bool>* stop_request = nullptr;
+    int threads = 1;  // workers over one shared box queue, each with its own LP
+    // Below this many open boxes workers take the oldest (widest) box, which spreads independent
+    // subtrees over workers and ranks; above it the newest (depth-first), so the queue stops
+    // growing.
+    long max_open_boxes = 100000;
+  } search;
+
+  // Which original variable a box is split along.
+  struct Splitting {
+    // The one with the largest relative smear (KrawczykOperator::largest_smear) instead of the
+    // widest one.
+    bool by_smear = false;
+    // Among the first `first_variables` original variables while one of them is at least
+    // first_fraction times sigma wide (0: among all), e.g. the object pose when the joints
+    // follow from it (and move several times as far).
+    std::size_t first_variables = 0;
+    double first_fraction = 1;
+  } splitting;
+
+  // Shrinking a box between splits: propagation, the problem's own contractor, then the LPs.
+  struct Contraction {
+    // Another shrink pass while a pass narrows a variable by this fraction.
+    double min_reduction = 0.03;
+    // Problem knowledge the equations do not convey well: one contractor per worker, made by
+    // this factory, run after propagation in every shrink pass (e.g. a hand's inverse
+    // kinematics over the object pose).
+    std::function<std::unique_ptr<Contractor>()> problem_contractor;
+  } contraction;
+
+  // The linear relaxation (LinearRelaxationContractor; its Options say what each one does).
+  struct Relaxation {
+    bool enabled = true;          // false: no LPs, propagation and Krawczyk only
+    bool rigorous_bounds = true;  // tests only: false trusts the LP solver's floating point
+    bool warm_start = false;      // Options::warm_start
+    bool objective_bases = true;  // Options::objective_bases
+    // The two halves of a split box start each objective's LP from the basis it ended in on
+    // that box (SharedSearch's queue carries them), instead of from wherever the worker's last
+    // LP of that objective ended.
+    bool inherit_objective_bases = true;
+    // At most this many bytes of such bases alive at once (queued, or with a worker); beyond,
+    // the halves start as if inherit_objective_bases were off (docs/benchmarks.md, "LP bases").
+    std::size_t inherited_bases_budget = std::size_t{256} << 20;
+    bool dantzig_pricing = true;  // Options::dantzig_pricing
+    // Options::objectives: per original variable, whether the LPs minimise and maximise it
+    // (empty: all).
+    std::vector<char> objectives;
+    // Options::angles: angles whose cosine's or sine's LPs each box may leave out.
+    std::vector<AngleVariable> angles;
+    int square_tangents = 7;   // Options::square_tangents
+    double narrow_enough = 0;  // Options::narrow_enough
+    // Options::productive_fraction: after a box's first LP pass, only the LPs that narrowed
+    // their bound by this fraction of its width run again.
+    double productive_fraction = 1e-3;
+  } relaxation;
+
+  // Krawczyk's operator: contraction, Newton and the proof that a box holds one solution.
+  struct Certification {
+    bool enabled = true;  // Krawczyk certification of isolated solutions
+    // Relative width of a box below which Krawczyk contraction, Newton and certification are
+    // tried (square systems); infinite: on every box.
+    double krawczyk_width = 0.05;
+    // Under-determined systems: boxes whose solutions K proves a graph over some of the
+    // original variables are narrowed by K and split along those, without LPs.
+    bool graph_boxes = true;
+    // Merge touching uncertified solution boxes of a square system into one (a singular root).
+    bool merge_uncertified = true;
+  } certification;
+
+  // What the search reports while it runs.
+  struct Output {
+    // Called now and then with the running statistics (progress display).
+    std::function<void(const SolverStatistics&)> progress;
+    // Called every checkpoint_interval seconds, and once at the end, with a state from which
+    // the search can continue (every open box, also those in workers, and every solution).
+    std::function<void(const SearchState&)> checkpoint;
+    double checkpoint_interval = 5;
+  } output;
 };
 
 struct SolverStatistics {

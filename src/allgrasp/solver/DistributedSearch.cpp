@@ -236,7 +236,7 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
     search.add_open({std::move(initial)});
   }
   // Before any work, while rank 0 holds every box: an unwritable checkpoint is an error at once.
-  if (options.checkpoint) options.checkpoint(search.snapshot());
+  if (options.output.checkpoint) options.output.checkpoint(search.snapshot());
   search.start();
   const auto start = std::chrono::steady_clock::now();
   const double past_seconds = resumed ? resumed->statistics.seconds : 0;
@@ -307,7 +307,7 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
 
   bool stopping = false, snapshot_due = false;
   double last_checkpoint = elapsed();
-  const double interval = std::max(0.01, options.checkpoint_interval);
+  const double interval = std::max(0.01, options.output.checkpoint_interval);
   for (;;) {
     int flag = 0;
     MPI_Status status;
@@ -320,11 +320,11 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
     update_own_view();
     long processed = 0;  // rank 0's count includes the resumed search's
     for (const auto& v : view) processed += v.processed;
-    if (!stopping && ((options.max_boxes > 0 && processed >= options.max_boxes) ||
-                      (options.time_limit > 0 && elapsed() > options.time_limit) ||
-                      (options.stop_request && options.stop_request->load())))
+    if (!stopping && ((options.search.max_boxes > 0 && processed >= options.search.max_boxes) ||
+                      (options.search.time_limit > 0 && elapsed() > options.search.time_limit) ||
+                      (options.search.stop_request && options.search.stop_request->load())))
       stopping = true;
-    if (options.checkpoint && elapsed() - last_checkpoint >= interval) snapshot_due = true;
+    if (options.output.checkpoint && elapsed() - last_checkpoint >= interval) snapshot_due = true;
     const bool all_idle =
         std::all_of(view.begin(), view.end(), [](const RankView& v) { return v.idle; });
     if (!transfers_pending()) {
@@ -355,7 +355,7 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
           m.peak_memory_mb = std::max(m.peak_memory_mb, s.statistics.peak_memory_mb);
         }
         merged.statistics.seconds = elapsed();
-        options.checkpoint(merged);
+        options.output.checkpoint(merged);
         last_checkpoint = elapsed();
         snapshot_due = false;
         continue;
@@ -391,7 +391,7 @@ SolveResult coordinate(const LiftedSystem& system, const SolverOptions& options,
   for (const auto& s : states) search.add_state(s, false);
   SolveResult result = search.result();
   if (stopping) result.status = SolveStatus::kStopped;
-  if (options.checkpoint) options.checkpoint(search.snapshot());
+  if (options.output.checkpoint) options.output.checkpoint(search.snapshot());
   return result;
 }
 
@@ -424,12 +424,12 @@ SolveResult solve_distributed(const LiftedSystem& system, const SolverOptions& o
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   // Limits, stop requests and checkpoints are rank 0's decisions over the whole job.
   SolverOptions local = options;
-  local.max_boxes = 0;
-  local.time_limit = 0;
-  local.stop_request = nullptr;
-  local.checkpoint = nullptr;
+  local.search.max_boxes = 0;
+  local.search.time_limit = 0;
+  local.search.stop_request = nullptr;
+  local.output.checkpoint = nullptr;
   if (rank != 0) {
-    local.progress = nullptr;
+    local.output.progress = nullptr;
     initial_search_box(system);  // the same input checks on every rank
     serve(system, local);
     return {};

@@ -33,7 +33,7 @@ class MpiSession {
 };
 
 // Runs the search over all ranks (every rank calls it, with the same system and options).
-// Rank 0 returns the merged result and writes the checkpoints (options.checkpoint, with the
+// Rank 0 returns the merged result and writes the checkpoints (options.output.checkpoint, with the
 // state of every rank); other ranks return an empty result. `resumed` (rank 0 only): the
 // checkpoint to continue from.
 SolveResult solve_distributed(const LiftedSystem& system, const SolverOptions& options,

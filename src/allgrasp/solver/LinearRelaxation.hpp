@@ -59,7 +59,7 @@ class LinearRelaxationContractor : public Contractor {
     // The dual simplex's choice of leaving row: Dantzig's rule (largest infeasibility) instead
     // of CLP's steepest edge. Each LP starts from a restored basis and takes a few dozen pivots,
     // so steepest edge's weights are seldom worth their upkeep; where the LPs are large and
-    // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see grasp_search_options),
+    // degenerate (grasp surfaces) Dantzig's rule is markedly faster (see default_solver_options),
     // and on the Minibex benchmarks it is as fast or faster (SolverOptions).
     bool dantzig_pricing = true;
     // Per original variable: are its minimum and maximum LPs solved? (Empty: all are.) A
@@ -75,11 +75,11 @@ class LinearRelaxationContractor : public Contractor {
     std::vector<AngleVariable> angles;
     // Tangent lines cut under each q = x^2: at x's bounds and, beyond two, at points spaced
     // evenly between them (3: the midpoint). More tangents tighten the relaxation where the
-    // squares are wide, at the price of larger LPs (SolverOptions::relaxation_square_tangents).
+    // squares are wide, at the price of larger LPs (SolverOptions::Relaxation::square_tangents).
     int square_tangents = 3;
     // No LP on an original variable narrower than this (judged as the LPs go): where a
     // search needs boxes narrower than sigma, not points, a variable far below sigma gains
-    // nothing from its own LPs (grasp curves: see grasp_search_options). Leaving LPs out only
+    // nothing from its own LPs (grasp curves: see default_solver_options). Leaving LPs out only
     // weakens the contraction.
     double narrow_enough = 0;
   };
