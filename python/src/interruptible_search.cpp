@@ -48,7 +48,7 @@ SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions option
                                 const py::object& progress) {
   LatestStatistics latest;
   const bool reports = !progress.is_none();
-  if (reports) options.progress = [&latest](const SolverStatistics& s) { latest.put(s); };
+  if (reports) options.output.progress = [&latest](const SolverStatistics& s) { latest.put(s); };
   Box initial = initial_search_box(system);
   Search search(system, options);
   if (!initial.is_empty()) search.add_open({std::move(initial)});

@@ -26,20 +26,20 @@ SolverOptions search_options(std::optional<double> sigma, std::optional<int> thr
   SolverOptions options;
   if (sigma) {
     if (!(*sigma > 0)) throw InputError("sigma", "must be positive");
-    options.sigma = *sigma;
+    options.search.sigma = *sigma;
   }
-  options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.search.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (threads) {
     if (*threads < 1) throw InputError("threads", "must be at least 1");
-    options.threads = *threads;
+    options.search.threads = *threads;
   }
   if (time_limit) {
     if (!(*time_limit >= 0)) throw InputError("time_limit", "must be non-negative");
-    options.time_limit = *time_limit;
+    options.search.time_limit = *time_limit;
   }
   if (max_boxes) {
     if (*max_boxes < 0) throw InputError("max_boxes", "must be non-negative");
-    options.max_boxes = *max_boxes;
+    options.search.max_boxes = *max_boxes;
   }
   return options;
 }

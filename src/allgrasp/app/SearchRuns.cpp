@@ -21,7 +21,7 @@ SystemSearch prepare_system_search(const PolynomialSystem& system, SolverOptions
   const NormalForm form = to_normal_form(system);
   // As `solve`: no LPs on a cosine its sine fixes over the box's arc of the angle, or the
   // reverse (docs/benchmarks.md, "Trigonometric LPs left out").
-  if (!all_trigonometry_lps) options.relaxation_angles = trigonometric_pairs(form.system);
+  if (!all_trigonometry_lps) options.relaxation.angles = trigonometric_pairs(form.system);
   return {lift(form), std::move(options)};
 }
 
@@ -36,8 +36,8 @@ nlohmann::json system_search_json(const SystemSearch& search, const SolveResult&
 GraspSearch prepare_grasp_search(const HandModel& hand, const Grasp& grasp, SolverOptions options,
                                  bool sigma_given) {
   GraspFormulation formulation = formulate_grasp(hand, grasp);
-  // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
-  if (!sigma_given) options.sigma = formulation.expected_dimension <= 0 ? 1e-6 : 0.05;
+  if (!sigma_given)
+    options.search.sigma = default_solver_options(grasp_problem_kind(formulation)).search.sigma;
   options = grasp_search_options(hand, grasp, formulation, options);
   LiftedSystem lifted = lift(to_normal_form(formulation.system));
   return {std::move(formulation), std::move(lifted), std::move(options)};
@@ -52,9 +52,9 @@ nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
   // one box width.
   const SolutionAnalysis analysis = analyse_solutions(
       f.system, solution_boxes(result), form.original_count(), f.expected_dimension == 1,
-      path_spacing > 0 ? path_spacing : search.options.sigma);
+      path_spacing > 0 ? path_spacing : search.options.search.sigma);
   return grasp_json(hand, grasp, f, result, solution_json(form, result), analysis,
-                    search.options.sigma);
+                    search.options.search.sigma);
 }
 
 }  // namespace allgrasp

@@ -29,9 +29,9 @@ SystemSearch prepare_system_search(const PolynomialSystem& system, SolverOptions
 // What `allgrasp solve` writes: solution_json with the components.
 nlohmann::json system_search_json(const SystemSearch& search, const SolveResult& result);
 
-// A grasp ready to search as `allgrasp grasp` searches it: sigma from the expected dimension
-// unless sigma_given (1e-6 for isolated configurations, 0.05 for curves and surfaces), then
-// grasp_search_options.
+// A grasp ready to search as `allgrasp grasp` searches it: the grasp kind's sigma
+// (default_solver_options) unless sigma_given, then grasp_search_options, which keeps the
+// search and output groups of `options` and takes the kind's settings for the others.
 struct GraspSearch {
   GraspFormulation formulation;
   LiftedSystem lifted;
