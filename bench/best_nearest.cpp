@@ -1,15 +1,17 @@
 // `--best nearest` against a local solver started at q0 (issue 26, item 6): for seeded random
 // planted grasps (jittered MA-I-like hands, four fingers, two couplings, so isolated
-// configurations), q0 is the planted configuration with every joint moved by a uniform amount
-// in [-R, R] radians (kept in its limits), as a hand's current pose near a grasp. The complete
-// search and BestConfiguration give the configuration nearest q0 (squared joint distance) with
-// a proven bound; Levenberg-Marquardt (LocalGraspSolver) starts at q0 with the planted object
-// pose (the local solver's most favourable start) and, where it fails, from up to `restarts`
-// random starts (TRAC-IK style: the first accepted answer). Prints, per grasp, both distances
-// and the seconds, then how often the local answer is none or farther than the nearest, and the
-// median extra distance (radians, Euclidean over the joints) where it is farther.
+// configurations; with --curves one coupling, so a curve, searched at sigma 0.05), q0 is the
+// planted configuration with every joint moved by a uniform amount in [-R, R] radians (kept in its
+// limits), as a hand's current pose near a grasp. The complete search and BestConfiguration give
+// the configuration nearest q0 (squared joint distance) with a proven bound; Levenberg-Marquardt
+// (LocalGraspSolver) starts at q0 with the planted object pose (the local solver's most favourable
+// start) and, where it fails, from up to `restarts` random starts (TRAC-IK style: the first
+// accepted answer). Prints, per grasp, both distances and the seconds, then how often the local
+// answer is none or farther than the nearest, and the median extra distance (radians, Euclidean
+// over the joints) where it is farther.
 //
 //   best_nearest [--planted N] [--seed S] [--perturbation R] [--restarts K] [--threads T]
+//                [--curves]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,20 +61,30 @@ int main(int argc, char** argv) {
   int planted = 6, restarts = 10, threads = 2;
   unsigned seed = 26;
   double perturbation = 0.3;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool curves = false;
+  for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
-    if (flag == "--planted")
-      planted = std::atoi(argv[i + 1]);
-    else if (flag == "--seed")
-      seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
-    else if (flag == "--perturbation")
-      perturbation = std::atof(argv[i + 1]);
-    else if (flag == "--restarts")
-      restarts = std::atoi(argv[i + 1]);
-    else if (flag == "--threads")
-      threads = std::atoi(argv[i + 1]);
-    else {
-      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+    if (flag == "--curves") {
+      curves = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "%s needs a value\n", argv[i]);
+      return 2;
+    }
+    const char* value = argv[++i];
+    if (flag == "--planted") {
+      planted = std::atoi(value);
+    } else if (flag == "--seed") {
+      seed = static_cast<unsigned>(std::atoi(value));
+    } else if (flag == "--perturbation") {
+      perturbation = std::atof(value);
+    } else if (flag == "--restarts") {
+      restarts = std::atoi(value);
+    } else if (flag == "--threads") {
+      threads = std::atoi(value);
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", flag.c_str());
       return 2;
     }
   }
@@ -84,13 +96,14 @@ int main(int argc, char** argv) {
   std::vector<double> extra;
   for (int trial = 0; trial < planted; ++trial) {
     const HandModel hand = random_ma1_like_hand(rng);
-    const PlantedGrasp p =
-        plant_grasp(hand, rng, 4, {paper_coupling("ring", 3, 4), paper_coupling("middle", 3, 4)});
+    std::vector<Coupling> couplings = {paper_coupling("ring", 3, 4)};
+    if (!curves) couplings.push_back(paper_coupling("middle", 3, 4));
+    const PlantedGrasp p = plant_grasp(hand, rng, 4, couplings);
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     const LiftedSystem lifted = lift(to_normal_form(f.system));
     SolverOptions options;
-    options.sigma = 1e-6;
-    options.threads = threads;
+    options.search.sigma = curves ? 0.05 : 1e-6;
+    options.search.threads = threads;
     options = grasp_search_options(hand, p.grasp, f, options);
     // q0: the plant moved within its limits; coupled joints moved together.
     HandConfiguration q0 = p.configuration;

@@ -102,8 +102,8 @@ class IsolatedBest : public ::testing::Test {
     f_ = new GraspFormulation(formulate_grasp(g_->hand, g_->grasp));
     lifted_ = new LiftedSystem(lift(to_normal_form(f_->system)));
     SolverOptions options;
-    options.sigma = 1e-6;
-    options.threads = 2;
+    options.search.sigma = 1e-6;
+    options.search.threads = 2;
     options_ = new SolverOptions(grasp_search_options(g_->hand, g_->grasp, *f_, options));
     result_ = new SolveResult(solve(*lifted_, *options_));
   }
@@ -207,8 +207,8 @@ PlantedCurve search_planted_curve(unsigned seed) {
   for (const auto* index : {&s.f.o1, &s.f.o2, &s.f.origin})
     for (int i : *index) region[i] = intersect(region[i], Interval(x[i] - 0.05, x[i] + 0.05));
   SolverOptions options;
-  options.sigma = 0.05;
-  options.threads = 2;
+  options.search.sigma = 0.05;
+  options.search.threads = 2;
   s.options = grasp_search_options(s.p.hand, s.p.grasp, s.f, options);
   SearchState state;
   state.open_boxes = {region};
@@ -313,7 +313,7 @@ TEST(UnreachableBest, NoConfigurationCompletely) {
   const GraspFormulation f = formulate_grasp(hand, p.grasp);
   const LiftedSystem lifted = lift(to_normal_form(f.system));
   SolverOptions options;
-  options.threads = 2;
+  options.search.threads = 2;
   options = grasp_search_options(hand, p.grasp, f, options);
   const SolveResult result = solve(lifted, options);
   ASSERT_EQ(result.status, SolveStatus::kComplete);

@@ -103,7 +103,7 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
   for (const auto& b : result.open_boxes) add(b, false);
 
   Incumbent incumbent(lifted.form.system, objective);
-  double sigma = search.sigma;
+  double sigma = search.search.sigma;
   double set_aside = BestConfiguration::kInfinity;  // the lowest bound of the boxes set aside
   for (;;) {
     std::sort(pieces.begin(), pieces.end(),
@@ -129,12 +129,14 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
     if (refine.empty() || budget <= 0 || stop || sigma / 2 < 1e-12) break;
     sigma /= 2;
     SolverOptions o = search;
-    o.sigma = sigma;
-    o.max_boxes = budget;
-    o.time_limit = 0;
-    o.checkpoint = nullptr;
-    o.progress = nullptr;
-    o.stop_request = options.stop_request;
+    o.search.sigma = sigma;
+    o.search.max_boxes = budget;
+    o.search.time_limit = 0;
+    o.search.stop_request = options.stop_request;
+    o.output.checkpoint = nullptr;
+    o.output.progress = nullptr;
+    // Settings in proportion to sigma stay so (a curve's LPs left out on narrow variables).
+    o.relaxation.narrow_enough *= sigma / search.search.sigma;
     SearchState state;
     state.open_boxes = std::move(refine);
     const SolveResult r = resume(lifted, state, o);
