@@ -25,6 +25,8 @@ find_package(GTest REQUIRED)
 # does not recognise as a system folder, and an explicit -I/usr/include breaks libstdc++.)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED CONFIG)
+# Collision distances at configurations (Debian libfcl-dev).
+find_package(fcl REQUIRED)
 
 # Soundness: interval code relies on IEEE round-to-nearest and exact error-free transformations;
 # contraction into FMA or fast-math reassociation would break them.
@@ -53,7 +55,7 @@ add_library(allgrasp_core STATIC ${ALLGRASP_SOURCES})
 target_include_directories(allgrasp_core PUBLIC src)
 target_compile_options(allgrasp_core PRIVATE ${ALLGRASP_WARNINGS} PUBLIC ${ALLGRASP_FP_FLAGS})
 target_link_libraries(allgrasp_core PUBLIC PkgConfig::CLP Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
-                      Threads::Threads MPI::MPI_CXX urdfdom::urdfdom_model tinyxml2::tinyxml2)
+                      Threads::Threads MPI::MPI_CXX urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl)
 
 add_executable(allgrasp src/allgrasp/app/main.cpp)
 target_compile_options(allgrasp PRIVATE ${ALLGRASP_WARNINGS})

@@ -469,6 +469,69 @@ TEST(HandYaml, CheckGraspAgainstHand) {
 
 // Random byte flips, insertions and deletions never crash: the result parses or is refused
 // with an InputError.
+// Collision geometry (issue 29): link radii per finger, the palm's and the object's solids,
+// in the file's length unit; bad values refused naming the field.
+TEST(HandYaml, CollisionGeometry) {
+  const HandModel plain = parse_hand_yaml(kHand, "myhand.yaml");
+  EXPECT_EQ(plain.fingers[0].link_radius, kDefaultLinkRadius);
+  EXPECT_FALSE(plain.palm);
+  const std::string tip = "tip_normal: [0, 0, 1]\n    limits: [[-15, 15], [-90, 0]";
+  std::string text = replace(kHand, tip,
+                             "tip_normal: [0, 0, 1]\n    link_radius: 8\n    limits: [[-15, 15], "
+                             "[-90, 0]");
+  text += "palm_shape: {shape: box, center: [0, 0, 40], size: [20, 100, 80]}\n";
+  const HandModel hand = parse_hand_yaml(text, "myhand.yaml");
+  EXPECT_DOUBLE_EQ(hand.fingers[0].link_radius, 0.008);
+  EXPECT_EQ(hand.fingers[1].link_radius, kDefaultLinkRadius);
+  ASSERT_TRUE(hand.palm);
+  EXPECT_EQ(hand.palm->shape, Solid::Shape::kBox);
+  EXPECT_DOUBLE_EQ(hand.palm->center.z(), 0.04);
+  EXPECT_DOUBLE_EQ(hand.palm->half_size.y(), 0.05);
+  const std::string capsule_palm =
+      "palm_shape: {shape: capsule, from: [0, -50, 0], to: [0, 50, 0], radius: 15}\n";
+  const HandModel capsule = parse_hand_yaml(kHand + capsule_palm, "myhand.yaml");
+  ASSERT_TRUE(capsule.palm);
+  EXPECT_EQ(capsule.palm->shape, Solid::Shape::kCapsule);
+  EXPECT_DOUBLE_EQ(capsule.palm->from.y(), -0.05);
+  EXPECT_DOUBLE_EQ(capsule.palm->radius, 0.015);
+
+  EXPECT_HAND_ERROR(replace(text, "link_radius: 8", "link_radius: -2"), "fingers[0].link_radius",
+                    "positive length");
+  EXPECT_HAND_ERROR(replace(text, "link_radius: 8", "link_radius: 0"), "fingers[0].link_radius",
+                    "positive length");
+  EXPECT_HAND_ERROR(replace(text, "link_radius: 8", "link_radius: thick"), "fingers[0].link_radius",
+                    "expected a number");
+  EXPECT_HAND_ERROR(replace(text, "size: [20, 100, 80]", "size: [20, -100, 80]"),
+                    "palm_shape.size[1]", "positive length");
+  EXPECT_HAND_ERROR(replace(text, "size: [20, 100, 80]", "size: [20, 100]"), "palm_shape.size",
+                    "three edge lengths");
+  EXPECT_HAND_ERROR(replace(text, "shape: box", "shape: cone"), "palm_shape.shape",
+                    "unknown shape 'cone'");
+  EXPECT_HAND_ERROR(replace(text, "shape: box, ", ""), "palm_shape.shape", "missing");
+  EXPECT_HAND_ERROR(replace(text, "size:", "radius:"), "palm_shape.radius", "unknown key");
+  EXPECT_HAND_ERROR(replace(kHand + capsule_palm, "radius: 15", "radius: -15"), "palm_shape.radius",
+                    "positive length");
+  EXPECT_HAND_ERROR(replace(kHand + capsule_palm, "to: [0, 50, 0], ", ""), "palm_shape.to",
+                    "missing");
+  EXPECT_HAND_ERROR(kHand + "palm_shape: box\n", "palm_shape", "expected a mapping");
+
+  const std::string sphere = "object: {shape: sphere, center: [0, 0, 5], radius: 30}\n";
+  const Grasp grasp = parse_grasp_yaml(kGrasp + sphere, "dir/mygrasp.yaml");
+  ASSERT_TRUE(grasp.object);
+  EXPECT_EQ(grasp.object->shape, Solid::Shape::kSphere);
+  EXPECT_DOUBLE_EQ(grasp.object->radius, 0.03);
+  EXPECT_DOUBLE_EQ(grasp.object->center.z(), 0.005);
+  EXPECT_FALSE(parse_grasp_yaml(kGrasp, "dir/mygrasp.yaml").object);
+  EXPECT_GRASP_ERROR(kGrasp + replace(sphere, "radius: 30", "radius: -30"), "object.radius",
+                     "positive length");
+  EXPECT_GRASP_ERROR(kGrasp + replace(sphere, "center: [0, 0, 5]", "center: [0, 5]"),
+                     "object.center", "3 numbers");
+  EXPECT_GRASP_ERROR(kGrasp + replace(sphere, "center: [0, 0, 5]", "centre: [0, 0, 5]"),
+                     "object.centre", "unknown key");
+  EXPECT_GRASP_ERROR(kGrasp + replace(sphere, "radius: 30", "radius: .inf"), "object.radius",
+                     "finite");
+}
+
 TEST(HandYaml, FuzzMutationsNeverCrash) {
   std::mt19937 rng(12345);
   const std::string alphabet = "[]{}:,-#'\"\n 0123456789.e+-abcxyz&*!|>%@`\t\\";

@@ -3,6 +3,7 @@
 // mutations of the shipped hands, which must either read or be refused.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "allgrasp/hand/RobotDescription.hpp"
+#include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/MjcfReader.hpp"
 #include "allgrasp/io/RobotDescriptionFile.hpp"
 #include "allgrasp/io/UrdfReader.hpp"
@@ -240,6 +242,39 @@ TEST(RobotDescriptionErrors, EachBadDescriptionNamesFileAndElement) {
           EXPECT_GT(std::stoi(where.substr(path.size() + 1)), 0) << message;
         }
       }
+    }
+  }
+  fs::remove_all(folder);
+}
+
+// A hand from a description takes link radii and a palm solid as a YAML hand does (issue 29).
+TEST(RobotDescriptionErrors, LinkRadiusAndPalmShape) {
+  const fs::path folder =
+      fs::temp_directory_path() / ("allgrasp_description_radius_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  std::ofstream(folder / "r.urdf") << kUrdf;
+  const std::string hand = R"(description: r.urdf
+palm: palm
+units: {length: mm}
+fingers:
+  - {name: f, tip_link: b, tip: [0, 0, 10], tip_normal: [1, 0, 0], link_radius: 6}
+palm_shape: {shape: sphere, center: [0, 0, 0], radius: 20}
+)";
+  const HandModel model = parse_hand_yaml(hand, (folder / "h.yaml").string());
+  EXPECT_DOUBLE_EQ(model.fingers[0].link_radius, 0.006);
+  ASSERT_TRUE(model.palm);
+  EXPECT_DOUBLE_EQ(model.palm->radius, 0.02);
+  for (const auto& [from, to, field] : std::vector<std::array<std::string, 3>>{
+           {"link_radius: 6", "link_radius: -6", "fingers[0].link_radius"},
+           {"radius: 20", "radius: 0", "palm_shape.radius"}}) {
+    std::string bad = hand;
+    bad.replace(bad.find(from), from.size(), to);
+    try {
+      parse_hand_yaml(bad, (folder / "h.yaml").string());
+      ADD_FAILURE() << "no error for " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("positive length"), std::string::npos) << e.what();
     }
   }
   fs::remove_all(folder);

@@ -13,6 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include "allgrasp/hand/BoxCollision.hpp"
+#include "allgrasp/hand/CollisionFilter.hpp"
+#include "allgrasp/hand/CollisionScene.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
@@ -213,8 +216,10 @@ std::string grasp_table(const nlohmann::json& result) {
 }
 
 struct PathOptions {
-  double spacing = 0;  // arc length between path points (0: the solution box width)
-  std::string csv;     // write the paths here as CSV ("" : do not)
+  double spacing = 0;           // arc length between path points (0: the solution box width)
+  std::string csv;              // write the paths here as CSV ("" : do not)
+  bool collisions = false;      // classify every configuration and path point (issue 29)
+  bool collision_free = false;  // ... and discard the boxes proven colliding
 };
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
@@ -226,18 +231,27 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
   if (!sigma_given) options.sigma = f.expected_dimension <= 0 ? 1e-6 : 0.05;
   options = grasp_search_options(p.hand, p.grasp, f, options);
   if (lp_productive) options.relaxation_productive_fraction = *lp_productive;
+  if (paths.collision_free) options = discard_colliding_boxes(options, p.hand, p.grasp, f);
   const NormalForm form = to_normal_form(f.system);
   const LiftedSystem lifted = lift(form);
   if (isatty(STDERR_FILENO)) options.progress = print_progress;
-  const SolveResult result = solve_input(grasp_file, lifted, options, persistence);
+  SolveResult result = solve_input(grasp_file, lifted, options, persistence);
   if (!leading()) return 0;
+  std::optional<CollisionScene> scene;
+  if (paths.collisions || paths.collision_free) scene.emplace(p.hand, p.grasp);
+  // A certified solution is recorded from the box Newton started in, which the filter may not
+  // have proven colliding: its own box is judged here.
+  if (paths.collision_free)
+    std::erase_if(result.solutions, [&](const SolutionBox& s) {
+      return classify_box(*scene, f, s.box) == CollisionClass::kColliding;
+    });
   // A curve's points every box width by default: as fine as the cover resolves it. A joint
   // counts as at its limit within one box width (the cover's resolution of cosine and sine).
   const SolutionAnalysis analysis = analyse_solutions(
       f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
       paths.spacing > 0 ? paths.spacing : options.sigma);
   const auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result),
-                               analysis, options.sigma);
+                               analysis, options.sigma, scene ? &*scene : nullptr);
   if (table) std::cout << grasp_table(json);
   if (!table || !json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
@@ -382,6 +396,12 @@ int main(int argc, char** argv) {
                    "arc length between the points of a curve's path (default: sigma)")
       ->check(CLI::PositiveNumber);
   grasp_cmd->add_option("--path-csv", path_options.csv, "also write the curves' paths as CSV");
+  grasp_cmd->add_flag("--collisions", path_options.collisions,
+                      "classify every configuration and path point as free, colliding or unknown "
+                      "(link capsules, palm, object)");
+  grasp_cmd->add_flag("--collision-free", path_options.collision_free,
+                      "discard the boxes in which every configuration collides (implies "
+                      "--collisions)");
 
   auto* view_cmd = app.add_subcommand(
       "view", "write a self-contained HTML page that shows a grasp result (three.js, offline)");

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "allgrasp/hand/Solid.hpp"
 #include "allgrasp/interval/Interval.hpp"
 
 namespace allgrasp {
@@ -50,6 +51,10 @@ struct FingerJoint {
   Interval limits = Interval(-M_PI, M_PI);          // radians
 };
 
+// The radius of a finger's link capsules when the hand file gives none (metres): about a human
+// finger's.
+inline constexpr double kDefaultLinkRadius = 0.01;
+
 struct FingerModel {
   std::string name;
   std::vector<FingerJoint> joints;  // from the palm to the tip
@@ -59,6 +64,8 @@ struct FingerModel {
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();
   Eigen::Vector3d tip_normal = Eigen::Vector3d::UnitZ();
   std::optional<PaperFinger> paper;  // set when the finger is the paper's (same angles)
+  // Collision geometry (LinkGeometry.hpp): a capsule of this radius along each link.
+  double link_radius = kDefaultLinkRadius;
 
   int joint_count() const { return static_cast<int>(joints.size()); }
 };
@@ -99,7 +106,8 @@ struct HandModel {
   std::vector<Coupling> couplings;  // mechanical couplings of the hand
   Units units;                      // of the file, for reporting
   std::string file;
-  std::string description;  // the URDF or MJCF file the hand was read from ("" for YAML)
+  std::string description;    // the URDF or MJCF file the hand was read from ("" for YAML)
+  std::optional<Solid> palm;  // the palm's collision solid (palm frame), when the file gives one
 
   // Index of the finger named `name`, or -1.
   int find(const std::string& name) const;
@@ -131,6 +139,7 @@ struct Grasp {
   std::vector<Contact> contacts;
   std::vector<Coupling> couplings;                 // added to the hand's for this problem
   std::optional<Eigen::Matrix4d> object_in_world;  // T_wo (metres)
+  std::optional<Solid> object;                     // the object's solid (object frame)
   Units units;
   std::string file;
 };

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "allgrasp/hand/BoxCollision.hpp"
+#include "allgrasp/hand/CollisionQuery.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 
 namespace allgrasp {
@@ -47,6 +49,32 @@ nlohmann::json hand_json(const HandModel& hand, double length_unit, double angle
     fingers.push_back(finger);
   }
   return {{"name", hand.name}, {"fingers", fingers}};
+}
+
+// A collision solid in the file's length unit, with the keys of the YAML files.
+nlohmann::json solid_json(const Solid& s, double length_unit) {
+  nlohmann::json j = {{"shape", to_string(s.shape)}};
+  if (s.shape == Solid::Shape::kCapsule) {
+    j["from"] = vector_json(s.from, length_unit);
+    j["to"] = vector_json(s.to, length_unit);
+  } else {
+    j["center"] = vector_json(s.center, length_unit);
+  }
+  if (s.shape == Solid::Shape::kBox)
+    j["size"] = vector_json(2 * s.half_size, length_unit);
+  else
+    j["radius"] = s.radius / length_unit;
+  return j;
+}
+
+// The configuration's class, closest pair and clearance (null where the scene has no pair).
+void add_collision(nlohmann::json& j, const CollisionScene& scene, const HandConfiguration& c,
+                   double length_unit) {
+  const CollisionVerdict v = classify_configuration(scene, c);
+  j["collision"] = to_string(v.kind);
+  j["closest_pair"] = v.first.empty() ? nlohmann::json(nullptr) : nlohmann::json{v.first, v.second};
+  j["clearance"] = std::isfinite(v.distance) ? nlohmann::json(v.distance / length_unit)
+                                             : nlohmann::json(nullptr);
 }
 
 // The angle moved by whole turns into the limit range when it fits there (atan2 gives
@@ -128,7 +156,8 @@ nlohmann::json component_extent(const HandModel& hand, const GraspFormulation& f
 
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const GraspFormulation& f,
                           const SolveResult& result, const nlohmann::json& solve_json,
-                          const SolutionAnalysis& analysis, double limit_tolerance) {
+                          const SolutionAnalysis& analysis, double limit_tolerance,
+                          const CollisionScene* collisions) {
   nlohmann::json out;
   out["status"] = solve_json["status"];
   out["dimension"] = f.expected_dimension;
@@ -151,10 +180,20 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
       j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
     const GraspResidual r = grasp_residual(hand, grasp, c);
     j["residual"] = {{"distance", r.distance / length_unit}, {"normal_angle", r.normal_angle}};
+    if (collisions) {
+      add_collision(j, *collisions, c, length_unit);
+      j["box_collision"] = to_string(classify_box(*collisions, f, s.box));
+    }
     solutions.push_back(j);
   }
   out["solutions"] = solutions;
   out["hand"] = hand_json(hand, length_unit, angle_unit);
+  if (collisions) {
+    for (std::size_t i = 0; i < hand.fingers.size(); ++i)
+      out["hand"]["fingers"][i]["link_radius"] = hand.fingers[i].link_radius / length_unit;
+    if (hand.palm) out["hand"]["palm_shape"] = solid_json(*hand.palm, length_unit);
+    if (grasp.object) out["object"] = solid_json(*grasp.object, length_unit);
+  }
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact& c : grasp.contacts)
     contacts.push_back({{"finger", c.finger},
@@ -210,8 +249,24 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
              {"arc_length", arc},
              {"at_limit", at_limit},
              {"within_limits", p < path.admissible.size() ? path.admissible[p] != 0 : true}});
+        if (collisions) add_collision(points.back(), *collisions, config, length_unit);
       }
       j["path"] = points;
+      if (collisions) {
+        // Runs of points a hand can follow without a collision (not wrapped around).
+        nlohmann::json free_pieces = nlohmann::json::array();
+        long first = -1;
+        for (std::size_t p = 0; p <= points.size(); ++p) {
+          const bool ok = p < points.size() && points[p]["within_limits"].get<bool>() &&
+                          points[p]["collision"] == "free";
+          if (ok && first < 0) first = static_cast<long>(p);
+          if (!ok && first >= 0) {
+            free_pieces.push_back({first, static_cast<long>(p) - 1});
+            first = -1;
+          }
+        }
+        j["collision_free_pieces"] = free_pieces;
+      }
       j["closed"] = path.closed;
       j["branch_points"] = path.branch_points;
       nlohmann::json pieces = nlohmann::json::array();

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "allgrasp/hand/CollisionScene.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/SolutionPath.hpp"
@@ -28,10 +29,19 @@ namespace allgrasp {
 // joint is at a limit when within `limit_tolerance` radians of it, or past it.
 // "within_limits" is false for a point past any bound of the formulation by more than 1e-9: a
 // joint limit (the others, such as the fingertips' distances, hold wherever the equations do).
+//
+// With a collision scene (`grasp --collisions`, issue 29), each solution adds "collision" (free,
+// colliding or unknown at its configuration, CollisionQuery), "closest_pair" (the two solids'
+// names, or null), "clearance" (their signed distance, file length unit, or null) and
+// "box_collision" (the rigorous verdict over its whole box, BoxCollision); each path point the
+// first three; each traced curve "collision_free_pieces" ([first, last] runs of points within
+// every limit and free); "hand" each finger's "link_radius" and the "palm_shape", and the result
+// the "object" solid, for the viewer. Without one the result is as before, byte for byte.
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp,
                           const GraspFormulation& formulation, const SolveResult& result,
                           const nlohmann::json& solve_json, const SolutionAnalysis& analysis = {},
-                          double limit_tolerance = 1e-3);
+                          double limit_tolerance = 1e-3,
+                          const CollisionScene* collisions = nullptr);
 
 // The traced paths of a grasp result as CSV (one row per path point: component, point, arc
 // length, each finger's joints in the file's angle unit, the object origin, the joints at a

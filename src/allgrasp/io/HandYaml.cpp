@@ -166,6 +166,46 @@ class Reader {
     return v / norm;
   }
 
+  // A length that must be positive (a radius, an edge), in metres.
+  double positive_length(const YAML::Node& n, const std::string& field, double metres) const {
+    const double x = number(n, field);
+    if (!(x > 0)) fail(field, "must be a positive length, got " + format(x));
+    return x * metres;
+  }
+
+  // A collision solid (Solid.hpp): {shape: sphere, center, radius}, {shape: capsule, from, to,
+  // radius} or {shape: box, center, size} (edge lengths along the frame's axes).
+  Solid solid(const YAML::Node& n, const std::string& field, double metres) const {
+    expect_map(n, field);
+    const std::string shape = text(required(n, "shape", field), join(field, "shape"));
+    Solid s;
+    if (shape == "sphere") {
+      check_keys(n, field, {"shape", "center", "radius"});
+      s.shape = Solid::Shape::kSphere;
+      s.center = metres * vector3(required(n, "center", field), join(field, "center"));
+      s.radius = positive_length(required(n, "radius", field), join(field, "radius"), metres);
+    } else if (shape == "capsule") {
+      check_keys(n, field, {"shape", "from", "to", "radius"});
+      s.shape = Solid::Shape::kCapsule;
+      s.from = metres * vector3(required(n, "from", field), join(field, "from"));
+      s.to = metres * vector3(required(n, "to", field), join(field, "to"));
+      s.radius = positive_length(required(n, "radius", field), join(field, "radius"), metres);
+    } else if (shape == "box") {
+      check_keys(n, field, {"shape", "center", "size"});
+      s.shape = Solid::Shape::kBox;
+      s.center = metres * vector3(required(n, "center", field), join(field, "center"));
+      const std::string size_field = join(field, "size");
+      const YAML::Node size = required(n, "size", field);
+      expect_size(size, 3, size_field, "three edge lengths [x, y, z]");
+      for (std::size_t k = 0; k < 3; ++k)
+        s.half_size[static_cast<int>(k)] =
+            0.5 * positive_length(size[k], index(size_field, k), metres);
+    } else {
+      fail(join(field, "shape"), "unknown shape '" + shape + "' (expected sphere, capsule or box)");
+    }
+    return s;
+  }
+
   Units units(const YAML::Node& root) const {
     Units u;
     const YAML::Node n = root["units"];
@@ -247,7 +287,7 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
   r.expect_map(f, field);
   r.check_keys(f, field,
                {"name", "base", "abduction_axis", "zero_flexion_axis", "phalanges", "tip",
-                "tip_normal", "limits"});
+                "tip_normal", "limits", "link_radius"});
   const double m = units.metres_per_length();
   PaperFinger finger;
   const std::string name = r.text(r.required(f, "name", field), join(field, "name"));
@@ -299,7 +339,10 @@ FingerModel read_finger(const Reader& r, const YAML::Node& f, const std::string&
                          format(hi - lo) + " " + units.angle + ")");
     finger.limits[k] = hull(Interval(lo) * rad, Interval(hi) * rad);
   }
-  return paper_finger_model(name, finger);
+  FingerModel model = paper_finger_model(name, finger);
+  if (f["link_radius"].IsDefined())
+    model.link_radius = r.positive_length(f["link_radius"], join(field, "link_radius"), m);
+  return model;
 }
 
 }  // namespace
@@ -344,7 +387,8 @@ namespace {
 // and per finger its tip link, contact point and normal in that link's frame. Each finger's
 // joints are the revolute joints on the path palm -> tip link; mimic joints become couplings.
 HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const std::string& file) {
-  r.check_keys(root, "", {"name", "units", "description", "palm", "fingers", "couplings"});
+  r.check_keys(root, "",
+               {"name", "units", "description", "palm", "fingers", "couplings", "palm_shape"});
   HandModel hand;
   hand.file = file;
   hand.units = r.units(root);
@@ -361,7 +405,7 @@ HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const 
     const std::string field = index("fingers", i);
     const YAML::Node f = fingers[i];
     r.expect_map(f, field);
-    r.check_keys(f, field, {"name", "tip_link", "tip", "tip_normal"});
+    r.check_keys(f, field, {"name", "tip_link", "tip", "tip_normal", "link_radius"});
     FingerModel finger;
     finger.name = r.text(r.required(f, "name", field), join(field, "name"));
     if (hand.find(finger.name) >= 0)
@@ -406,6 +450,8 @@ HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const 
     finger.tip = m * r.vector3(r.required(f, "tip", field), join(field, "tip"));
     finger.tip_normal = r.unit(r.required(f, "tip_normal", field), join(field, "tip_normal"));
     finger.paper = paper_finger_of_chain(finger);
+    if (f["link_radius"].IsDefined())
+      finger.link_radius = r.positive_length(f["link_radius"], join(field, "link_radius"), m);
     hand.fingers.push_back(std::move(finger));
   }
   // A mimic joint whose leader is on no finger moves with a joint the hand does not model: it
@@ -417,6 +463,7 @@ HandModel parse_description_hand(const Reader& r, const YAML::Node& root, const 
   std::vector<Coupling> extra = r.couplings(root, hand.units);
   resolve_coupling_names(extra, hand, file);
   hand.couplings.insert(hand.couplings.end(), extra.begin(), extra.end());
+  if (root["palm_shape"].IsDefined()) hand.palm = r.solid(root["palm_shape"], "palm_shape", m);
   return hand;
 }
 
@@ -424,7 +471,7 @@ HandModel parse_hand(const std::string& text, const std::string& file) {
   const Reader r(file);
   const YAML::Node root = r.load(text);
   if (root["description"].IsDefined()) return parse_description_hand(r, root, file);
-  r.check_keys(root, "", {"name", "units", "fingers", "couplings"});
+  r.check_keys(root, "", {"name", "units", "fingers", "couplings", "palm_shape"});
   HandModel hand;
   hand.file = file;
   hand.units = r.units(root);
@@ -444,13 +491,15 @@ HandModel parse_hand(const std::string& text, const std::string& file) {
   }
   hand.couplings = r.couplings(root, hand.units);
   resolve_coupling_names(hand.couplings, hand, file);
+  if (root["palm_shape"].IsDefined())
+    hand.palm = r.solid(root["palm_shape"], "palm_shape", hand.units.metres_per_length());
   return hand;
 }
 
 Grasp parse_grasp(const std::string& text, const std::string& file) {
   const Reader r(file);
   const YAML::Node root = r.load(text);
-  r.check_keys(root, "", {"hand", "units", "contacts", "couplings", "object_in_world"});
+  r.check_keys(root, "", {"hand", "units", "contacts", "couplings", "object_in_world", "object"});
   Grasp grasp;
   grasp.file = file;
   grasp.units = r.units(root);
@@ -512,6 +561,7 @@ Grasp parse_grasp(const std::string& text, const std::string& file) {
     t.topRightCorner<3, 1>() *= m;
     grasp.object_in_world = t;
   }
+  if (root["object"].IsDefined()) grasp.object = r.solid(root["object"], "object", m);
   return grasp;
 }
 
