@@ -13,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
@@ -217,6 +218,46 @@ TEST_F(ViewerBrowser, DrawsTheHandAndMovesItAlongTheCurve) {
       if (std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]}) > 60) ++coloured;
     }
   EXPECT_GT(coloured, 200) << "the joint plot is missing";
+}
+
+// A configuration classified colliding (grasp --collisions) is said so, with its closest
+// pair, and drawn differently (the pair's links in red, the capsules at the links' radius).
+TEST_F(ViewerBrowser, MarksCollidingConfigurations) {
+  ASSERT_TRUE(fs::exists(kChromium)) << "install the Debian package chromium";
+  json plain = planted_curve_result();
+  json marked = plain;
+  for (auto& f : marked["hand"]["fingers"]) f["link_radius"] = 6;
+  json& point = marked["components"][0]["path"][20];
+  point["collision"] = "colliding";
+  point["closest_pair"] = {"finger0_phi2", "finger1_phi3"};
+  point["clearance"] = -1.5;
+  marked["object"] = {{"shape", "sphere"}, {"center", {0, 0, -10}}, {"radius", 12}};
+  const fs::path plain_page = dir_ / "plain.html", marked_page = dir_ / "marked.html";
+  for (const auto& [result, page] : {std::pair{&plain, plain_page}, {&marked, marked_page}}) {
+    const fs::path file = dir_ / (page.stem().string() + ".json");
+    std::ofstream(file) << result->dump(1);
+    ASSERT_EQ(run(quoted(ALLGRASP_BINARY) + " view " + quoted(file.string()) + " -o " +
+                  quoted(page.string())),
+              0);
+  }
+  const std::string text = dom(marked_page, "item=curve0&pos=0.5");
+  EXPECT_NE(text.find("collision: colliding (closest: finger0_phi2 and finger1_phi3, -1.500 mm)"),
+            std::string::npos)
+      << text.substr(0, 2000);
+  const Picture a = screenshot(plain_page, "item=curve0&pos=0.5", "plain");
+  const Picture b = screenshot(marked_page, "item=curve0&pos=0.5", "marked");
+  ASSERT_GT(a.width, 0) << "no screenshot";
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  long changed = 0, total = 0;
+  for (int y = 10; y < a.height - 230; ++y)
+    for (int x = 310; x < a.width - 10; ++x) {
+      const unsigned char* p = a.at(x, y);
+      const unsigned char* q = b.at(x, y);
+      ++total;
+      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 30) ++changed;
+    }
+  EXPECT_GT(changed, total / 500) << changed << " of " << total << " pixels changed";
 }
 
 // The page's forward kinematics (JavaScript) against finger_frames(): the fingertip-contact

@@ -89,6 +89,18 @@ constexpr const char* kPageScript = R"page((function () {
     return points.filter(function (p, k) { return k === 0 || p.distanceTo(points[k - 1]) > 0; });
   }
   function fingerBase(f) { return v3(f.joints[0].point); }
+  // The collision links' names (CollisionScene): a link is named by the last joint at its
+  // start, as fingerPoints() keeps one of coincident points.
+  function linkNames(f) {
+    const names = [];
+    f.joints.forEach(function (j, i) {
+      const next = i + 1 < f.joints.length ? f.joints[i + 1].point : f.tip_point;
+      if (i + 1 === f.joints.length || v3(next).distanceTo(v3(j.point)) > 0) names.push(j.name);
+    });
+    return names;
+  }
+  const isNumber = function (x) { return typeof x === 'number' && isFinite(x); };
+  const isPoint = function (a) { return Array.isArray(a) && a.length === 3 && a.every(isNumber); };
 
   function poseMatrix(T) {
     const m = new THREE.Matrix4();
@@ -131,6 +143,9 @@ constexpr const char* kPageScript = R"page((function () {
   const unitSphere = new THREE.SphereBufferGeometry(1, 20, 14);
   const palmMaterial = new THREE.MeshPhongMaterial({color: 0x8a8f98});
   const contactMaterial = new THREE.MeshPhongMaterial({color: 0xd62728});
+  const collisionMaterial = new THREE.MeshPhongMaterial({color: 0xff2020});
+  const solidMaterial = new THREE.MeshPhongMaterial({color: 0x9fb4c8, transparent: true,
+                                                     opacity: 0.45});
   const fingerMaterials = R.hand.fingers.map(function (f, i) {
     return new THREE.MeshPhongMaterial({color: new THREE.Color().setHSL(
         0.58 + 0.5 * i / Math.max(1, R.hand.fingers.length), 0.55, 0.5)});
@@ -193,18 +208,48 @@ constexpr const char* kPageScript = R"page((function () {
     return points;
   }
 
+  // A collision solid of the result (`grasp --collisions`): sphere, capsule or box, placed by
+  // the matrix M (its body's frame), see-through.
+  function drawSolid(solid, M, material) {
+    if (!solid || typeof solid !== 'object') return;
+    if (solid.shape === 'box' && isPoint(solid.center) && isPoint(solid.size)) {
+      const m = new THREE.Mesh(new THREE.BoxBufferGeometry(solid.size[0], solid.size[1],
+                                                           solid.size[2]), material);
+      m.applyMatrix(new THREE.Matrix4().makeTranslation(solid.center[0], solid.center[1],
+                                                        solid.center[2]).premultiply(M));
+      hand.add(m);
+    } else if (solid.shape === 'capsule' && isPoint(solid.from) && isPoint(solid.to) &&
+               isNumber(solid.radius)) {
+      capsule(v3(solid.from).applyMatrix4(M), v3(solid.to).applyMatrix4(M), solid.radius,
+              material);
+    } else if (solid.shape === 'sphere' && isPoint(solid.center) && isNumber(solid.radius)) {
+      sphere(v3(solid.center).applyMatrix4(M), solid.radius, material);
+    }
+  }
+
   function drawFrame(frame) {
     clearHand();
-    drawPalm();
+    // The palm's solid where the result has one, else a slab under the finger bases.
+    if (R.hand.palm_shape) drawSolid(R.hand.palm_shape, new THREE.Matrix4(), solidMaterial);
+    else drawPalm();
+    // A colliding configuration draws its closest pair in red.
+    const marked = frame.collision === 'colliding' && Array.isArray(frame.closest_pair)
+                       ? frame.closest_pair : [];
     contactFingers.forEach(function (name, k) {
       const f = fingers[name];
       const index = R.hand.fingers.indexOf(f);
       const p = fingerPoints(f, frame.joints[name]);
+      const names = linkNames(f);
       const material = fingerMaterials[index];
+      // The collision capsules' radius where the result gives it.
+      const sized = isNumber(f.link_radius) && f.link_radius > 0;
       for (let k = 1; k < p.length; ++k)
-        capsule(p[k - 1], p[k], radius * (1 - 0.1 * Math.min(k - 1, 3)), material);
+        capsule(p[k - 1], p[k], sized ? f.link_radius : radius * (1 - 0.1 * Math.min(k - 1, 3)),
+                marked.indexOf(names[k - 1]) >= 0 ? collisionMaterial : material);
     });
     const M = poseMatrix(frame.object_pose);
+    if (R.object)
+      drawSolid(R.object, M, marked.indexOf('object') >= 0 ? collisionMaterial : solidMaterial);
     R.contacts.forEach(function (c) {
       const at = v3(c.point).applyMatrix4(M);
       const normal = v3(c.normal).transformDirection(M);
@@ -303,6 +348,12 @@ constexpr const char* kPageScript = R"page((function () {
       const x0 = x(Math.max(0, k - 0.5)), x1 = x(Math.min(last, k + 0.5));
       add('rect', {x: x0, y: top, width: x1 - x0, height: H - top - bottom, fill: '#f8d0d0'});
     });
+    // Marked along the top: the points where the configuration collides.
+    item.frames.forEach(function (f, k) {
+      if (f.collision !== 'colliding') return;
+      const x0 = x(Math.max(0, k - 0.5)), x1 = x(Math.min(last, k + 0.5));
+      add('rect', {x: x0, y: top - 6, width: x1 - x0, height: 5, fill: '#ff2020'});
+    });
     contactFingers.forEach(function (n) {
       const colour = '#' + fingerMaterials[R.hand.fingers.indexOf(fingers[n])].color.getHexString();
       for (let q = 0; q < item.frames[0].joints[n].length; ++q) {
@@ -360,6 +411,13 @@ constexpr const char* kPageScript = R"page((function () {
       }).join(', ');
     if (frame.within_limits === false)
       text += '\npast a limit: the hand cannot follow the path here';
+    if (typeof frame.collision === 'string') {
+      text += '\ncollision: ' + frame.collision;
+      if (Array.isArray(frame.closest_pair) && isNumber(frame.clearance))
+        text += ' (closest: ' + frame.closest_pair.join(' and ') + ', ' +
+                frame.clearance.toPrecision(4) + (R.units && R.units.length ? ' ' + R.units.length : '') + ')';
+      if (typeof frame.box_collision === 'string') text += ', over its box: ' + frame.box_collision;
+    }
     if (current.component && current.component.branch_points &&
         current.component.branch_points.indexOf(index) >= 0)
       text += '\nbranch point';
