@@ -37,9 +37,9 @@ SolverOptions discard_colliding_boxes(SolverOptions options, const HandModel& ha
                                       const Grasp& grasp, const GraspFormulation& formulation) {
   auto scene = std::make_shared<const CollisionScene>(hand, grasp);
   auto shared_formulation = std::make_shared<const GraspFormulation>(formulation);
-  auto problem = options.problem_contractor;
-  options.problem_contractor = [problem, scene,
-                                shared_formulation]() -> std::unique_ptr<Contractor> {
+  auto problem = options.contraction.problem_contractor;
+  options.contraction.problem_contractor = [problem, scene,
+                                            shared_formulation]() -> std::unique_ptr<Contractor> {
     return std::make_unique<Sequence>(
         problem ? problem() : nullptr,
         std::make_unique<CollidingBoxFilter>(scene, shared_formulation));
