@@ -1,7 +1,8 @@
 // The complete examples of docs/formats.md and the README are files the program reads: the
 // hand and grasp YAML blocks of docs/formats.md, the grasp of the README's first grasp (with the
 // shipped examples/ma1-hand.yaml), and formats.md's hand equals that shipped file, so that a
-// newcomer who copies them gets a grasp the program accepts, of the dimension the text says.
+// newcomer who copies them gets a grasp the program accepts, of the dimension the text says; and
+// formats.md's planted configuration gives, through `allgrasp plant`, its grasp example.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -14,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "allgrasp/io/HandYaml.hpp"
 #include "app/program_test_support.hpp"
 
 namespace {
@@ -23,12 +25,12 @@ using allgrasp::test::read_text;
 
 const fs::path kSource(ALLGRASP_SOURCE_DIR);
 
-// The ```yaml blocks of a Markdown file, in order.
-std::vector<std::string> yaml_blocks(const fs::path& file) {
+// The ```yaml (or other `language`) blocks of a Markdown file, in order.
+std::vector<std::string> yaml_blocks(const fs::path& file, const std::string& language = "yaml") {
   const std::string text = read_text(file);
   EXPECT_FALSE(text.empty()) << "cannot read " << file;
   std::vector<std::string> blocks;
-  const std::regex block("```yaml\n([\\s\\S]*?)```");
+  const std::regex block("```" + language + "\n([\\s\\S]*?)```");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), block);
        it != std::sregex_iterator(); ++it)
     blocks.push_back((*it)[1]);
@@ -68,6 +70,28 @@ TEST_F(DocsExamples, FormatsHandAndGraspAreReadAsTheTextSays) {
   EXPECT_EQ(status, 0) << head;
   EXPECT_NE(head.find("on hand ma1"), std::string::npos) << head;
   EXPECT_NE(head.find("expected dimension 2"), std::string::npos) << head;
+}
+
+TEST_F(DocsExamples, FormatsPlantedConfigurationGivesTheGraspExample) {
+  const auto grasps = yaml_blocks(kSource / "docs" / "formats.md");
+  const auto configurations = yaml_blocks(kSource / "docs" / "formats.md", "json");
+  ASSERT_GE(grasps.size(), 2u);
+  ASSERT_GE(configurations.size(), 1u) << "docs/formats.md: a planted configuration";
+  fs::copy_file(kSource / "examples" / "ma1-hand.yaml", dir_ / "ma1-hand.yaml");
+  std::ofstream(dir_ / "example.yaml") << grasps[1];
+  std::ofstream(dir_ / "configuration.json") << configurations.back();
+  const std::string command = "cd '" + dir_.string() + "' && '" + ALLGRASP_BINARY +
+                              "' plant ma1-hand.yaml configuration.json > planted.yaml";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const allgrasp::Grasp planted = allgrasp::read_grasp_yaml((dir_ / "planted.yaml").string());
+  const allgrasp::Grasp example = allgrasp::read_grasp_yaml((dir_ / "example.yaml").string());
+  ASSERT_EQ(planted.contacts.size(), example.contacts.size());
+  for (std::size_t i = 0; i < planted.contacts.size(); ++i) {
+    EXPECT_EQ(planted.contacts[i].finger, example.contacts[i].finger);
+    EXPECT_LT((planted.contacts[i].point - example.contacts[i].point).norm(), 1e-12);  // metres
+    EXPECT_LT((planted.contacts[i].normal - example.contacts[i].normal).norm(), 1e-12);
+  }
+  EXPECT_EQ(planted.couplings.size(), example.couplings.size());
 }
 
 TEST_F(DocsExamples, ReadmeFirstGraspIsReadWithTheShippedHand) {

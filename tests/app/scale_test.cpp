@@ -468,21 +468,30 @@ TEST_F(Scale, UnwritableCheckpointIsRefusedBeforeTheSearch) {
 }
 
 // A disk that fills during the search (here a file size limit, with SIGXFSZ ignored so that
-// write() fails with EFBIG as on a full disk): the run ends with an error naming the
-// checkpoint, the last checkpoint written stays whole, and resuming it ends with the answer.
+// write() fails with EFBIG as on a full disk): a warning names the checkpoint, the search goes
+// on to its whole answer, the last checkpoint written stays whole, and resuming it ends with
+// the answer.
 TEST_F(Scale, FullDiskKeepsTheLastCheckpoint) {
   const std::string system = platform_octant();
   ASSERT_EQ(run({"solve", system, "--threads", "1", "--json", path("full.json")}).status, 0);
   const std::string checkpoint = path("search.checkpoint");
-  // 20 kB: the first checkpoints fit (1 to 13 kB here), those with more open boxes (up to 35 kB)
-  // do not.
-  const std::string command = "trap '' XFSZ; ulimit -f 20; exec '" + std::string(ALLGRASP_BINARY) +
-                              "' solve '" + system + "' --threads 1 --checkpoint '" + checkpoint +
-                              "' --checkpoint-interval 0.02 > /dev/null";
+  // 20 kB for the program's files: the first checkpoints fit (1 to 13 kB here), those with more
+  // open boxes (up to 35 kB) do not. Its result goes through a pipe, beyond the limit.
+  const std::string command = "set -o pipefail; trap '' XFSZ; (ulimit -f 20; exec '" +
+                              std::string(ALLGRASP_BINARY) + "' solve '" + system +
+                              "' --threads 1 --checkpoint '" + checkpoint +
+                              "' --checkpoint-interval 0.02) | cat > '" + path("piped.json") + "'";
   const Outcome r = wait(start({"timeout", "120", "bash", "-c", command}));
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(checkpoint), std::string::npos) << r.err;
+  // The failed writes are reported and the search goes on to its answer.
+  EXPECT_NE(r.err.find("warning: " + checkpoint), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cannot write the checkpoint"), std::string::npos) << r.err;
+  expect_same_solutions(read_json("full.json"), read_json("piped.json"));
+  // Exit status 2 when the last write failed too (the file then lags behind the answer).
+  if (r.status == 2)
+    EXPECT_NE(r.err.find("error: " + checkpoint), std::string::npos) << r.err;
+  else
+    EXPECT_EQ(r.status, 0) << r.err;
+  // The file holds a whole checkpoint, which resumes to the answer.
   ASSERT_TRUE(fs::exists(checkpoint));
   ASSERT_TRUE(json::accept(read_text(checkpoint)));
   ASSERT_EQ(run({"solve", system, "--threads", "1", "--resume", checkpoint, "--json",

@@ -110,22 +110,50 @@ void install_stop_handlers() {
 const MpiSession* mpi = nullptr;
 bool leading() { return !mpi || mpi->rank() == 0; }
 
-// Checkpoint and resume files of one run.
+// Checkpoint and resume files of one run, and the error of the last checkpoint write when it
+// failed (a full disk; the search goes on and the file keeps its last whole checkpoint).
 struct Persistence {
   std::string checkpoint, resume;
   double interval = 5;
+  std::string failure;
 };
+
+// Ends a run whose last checkpoint could not be written: its result is out, but the file does
+// not hold the search's end, which a user resuming from it must know.
+int checkpoint_status(const Persistence& persistence) {
+  if (persistence.failure.empty()) return 0;
+  std::fprintf(stderr,
+               "allgrasp: error: %s: %s (the file holds the search as of its last successful "
+               "write)\n",
+               persistence.checkpoint.c_str(), persistence.failure.c_str());
+  return 2;
+}
 
 // The search, from the initial box or a checkpoint, writing checkpoints when asked, with the
 // input errors it raises (no constraints, an unbounded variable) naming the file they come from.
 SolveResult solve_input(const std::string& file, const LiftedSystem& lifted, SolverOptions options,
-                        const Persistence& persistence) {
+                        Persistence& persistence) {
   const std::string fingerprint = search_fingerprint(lifted, options.sigma);
   options.stop_request = &stop_signal;
   options.checkpoint_interval = persistence.interval;
+  bool first_write = true;
   if (!persistence.checkpoint.empty())
     options.checkpoint = [&](const SearchState& state) {
-      write_checkpoint(persistence.checkpoint, state, fingerprint, lifted.size);
+      try {
+        write_checkpoint(persistence.checkpoint, state, fingerprint, lifted.size);
+        persistence.failure.clear();
+      } catch (const InputError& e) {
+        // The first write comes before any work: a folder it cannot be written to is an error
+        // at once. Later ones (a disk filling up) must not throw the search away.
+        if (first_write) throw;
+        if (persistence.failure.empty())
+          std::fprintf(stderr,
+                       "allgrasp: warning: %s: %s; the search goes on, the file holds it as of "
+                       "the last successful write\n",
+                       persistence.checkpoint.c_str(), e.problem().c_str());
+        persistence.failure = e.problem();
+      }
+      first_write = false;
     };
   install_stop_handlers();
   // Read before the search, so that its errors name the checkpoint, not the system.
@@ -148,7 +176,7 @@ struct SolveSetup {
 };
 
 int run_solve(const std::string& file, const SolverOptions& base, const SolveSetup& setup,
-              const std::string& json_path, bool table, const Persistence& persistence) {
+              const std::string& json_path, bool table, Persistence& persistence) {
   const PolynomialSystem system = read_minibex_file(file, setup.reading);
   const NormalForm form = to_normal_form(system);
   const LiftedSystem lifted = lift(form);
@@ -176,7 +204,7 @@ int run_solve(const std::string& file, const SolverOptions& base, const SolveSet
                result.status == SolveStatus::kComplete ? "complete" : "stopped",
                result.solutions.size(), json["stats"]["certified"].get<long>(), st.boxes_processed,
                st.lp_solved, st.seconds);
-  return 0;
+  return checkpoint_status(persistence);
 }
 
 // One row per configuration: the joint angles of each finger (in the grasp file's angle unit)
@@ -219,7 +247,7 @@ struct PathOptions {
 
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
               bool sigma_given, std::optional<double> lp_productive, const std::string& json_path,
-              const PathOptions& paths, bool table, const Persistence& persistence) {
+              const PathOptions& paths, bool table, Persistence& persistence) {
   const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
   const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
   // Isolated solutions: tight boxes; curves and surfaces: a cover at a coarse width.
@@ -245,7 +273,7 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
                grasp_file.c_str(), result.status == SolveStatus::kComplete ? "complete" : "stopped",
                f.expected_dimension, result.solutions.size(), result.statistics.boxes_processed,
                result.statistics.lp_solved, result.statistics.seconds);
-  return 0;
+  return checkpoint_status(persistence);
 }
 
 }  // namespace
