@@ -179,6 +179,23 @@ TEST(Collision, PairsSkipSharedJointsAndTheContact) {
   EXPECT_NEAR((full.to - tip.to).norm(), r, 1e-12);
 }
 
+// Two links of a finger with only a short link between them (shorter than their two radii)
+// meet around it by construction: not tested; with a long one between, tested.
+TEST(Collision, LinksAcrossAShortLinkAreNotTested) {
+  for (const double middle : {0.005, 0.05}) {
+    FingerModel f = stick("f", {0, 0, 0}, {0.15 + middle, 0, 0}, 0.01);
+    f.joints.push_back({"f_2", {0.05, 0, 0}, Eigen::Vector3d::UnitY(), Interval(-1, 1)});
+    f.joints.push_back({"f_3", {0.05 + middle, 0, 0}, Eigen::Vector3d::UnitY(), Interval(-1, 1)});
+    HandModel hand;
+    hand.fingers.push_back(f);
+    Grasp grasp;
+    grasp.contacts.push_back({"f", {0, 0, 0}, {1, 0, 0}});
+    const CollisionScene scene(hand, grasp);
+    ASSERT_EQ(scene.solids().size(), 4u);  // three links and the tip short of its end
+    EXPECT_EQ(scene.pairs().size(), middle < 0.02 ? 0u : 1u) << middle;
+  }
+}
+
 TEST(Collision, PalmBoxAndObjectSphere) {
   // Finger a over a palm box below it, finger b's tip on an object sphere.
   TwoSticks s = two_sticks(0.3);

@@ -71,8 +71,17 @@ CollisionScene::CollisionScene(const HandModel& hand, const Grasp& grasp) : scal
   for (std::size_t f = 0; f < links.size(); ++f) {
     const std::vector<int>& own = links[f];
     for (std::size_t a = 0; a < own.size(); ++a) {
-      // Links of one finger that share no joint.
-      for (std::size_t b = a + 2; b < own.size(); ++b) pairs_.push_back({own[a], own[b]});
+      // Links of one finger that share no joint, unless the links between them are together
+      // shorter than the two radii: then they meet around those joints by construction (a
+      // short link between two joints, as at the Allegro thumb's base).
+      double between = 0;
+      for (std::size_t b = a + 2; b < own.size(); ++b) {
+        const Solid& middle = solids_[static_cast<std::size_t>(own[b - 1])].solid;
+        between += (middle.to - middle.from).norm();
+        const double radii = solids_[static_cast<std::size_t>(own[a])].solid.radius +
+                             solids_[static_cast<std::size_t>(own[b])].solid.radius;
+        if (between >= radii) pairs_.push_back({own[a], own[b]});
+      }
       for (std::size_t g = f + 1; g < links.size(); ++g)
         for (int other : links[g]) pairs_.push_back({own[a], other});
       if (palm >= 0 && a > 0) pairs_.push_back({own[a], palm});

@@ -7,7 +7,8 @@
 // out); the first a + 1 joints move it. The last one ends one radius inside the fingertip
 // contact point along the fingertip normal, so that the capsule's surface passes through the
 // contact point tangent to the object's there. Pairs that share a joint touch by construction
-// and are not tested: consecutive links of a finger, and the palm with each finger's first
+// and are not tested: consecutive links of a finger (and two links of a finger whose links
+// between are together shorter than their two radii), and the palm with each finger's first
 // link. The fingertip touches the object: against the object its link is tested only up to
 // one radius short of its end, which clears a convex object wherever the link leaves the
 // contact at an angle (the same fraction of the rigid link at every configuration).
