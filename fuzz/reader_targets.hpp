@@ -14,10 +14,16 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <unordered_set>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "allgrasp/hand/PlantedGrasp.hpp"
+#include "allgrasp/hand/RobotDescription.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/HandYaml.hpp"
+#include "allgrasp/io/RobotDescriptionFile.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/system/InputError.hpp"
@@ -97,6 +103,77 @@ inline void checkpoint_input(const std::uint8_t* data, std::size_t size) {
     options.search.max_boxes = 20;  // a bounded resume: the state must be usable, not searched out
     (void)resume(t.lifted, state, options);
   } catch (const InputError&) {
+  }
+}
+
+// A hand file on the description `file` (named relative to the hand file's folder): the palm
+// link and one finger per tip link, each with its contact at the tip link's origin.
+inline std::string description_hand_yaml(const std::string& file, const std::string& palm,
+                                         const std::vector<std::string>& tips) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted << file
+      << YAML::Key << "palm" << YAML::Value << YAML::DoubleQuoted << palm << YAML::Key << "fingers"
+      << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < tips.size(); ++i)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+        << "f" + std::to_string(i) << YAML::Key << "tip_link" << YAML::Value << YAML::DoubleQuoted
+        << tips[i] << YAML::Key << "tip" << YAML::Value << YAML::Flow
+        << std::vector<double>{0, 0, 0} << YAML::Key << "tip_normal" << YAML::Value << YAML::Flow
+        << std::vector<double>{1, 0, 0} << YAML::EndMap;
+  out << YAML::EndSeq << YAML::EndMap;
+  return out.c_str();
+}
+
+// A URDF or MuJoCo MJCF robot description read as a hand file's `description:` is: through a
+// file, whose root element picks the reader (when the XML does not parse, the extension does:
+// .urdf or .xml by the input's parity, so both readers see malformed XML). A description read
+// then gives the chains between its links (the first 16 links to the first 8 leaves) and hands
+// on it, as parse_hand_yaml builds them: one finger per leaf link, then one hand with the first
+// five leaves, the palm the parent link of the first revolute or continuous joint.
+inline void robot_description_input(const std::uint8_t* data, std::size_t size) {
+  static const std::string stem = "allgrasp-fuzz-" + std::to_string(::getpid());
+  static const std::string folder = "/tmp/";
+  const std::string name = stem + (size % 2 == 0 ? ".urdf" : ".xml");
+  {
+    std::ofstream out(folder + name, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  RobotDescription description;
+  try {
+    description = read_robot_description(folder + name);
+  } catch (const InputError&) {
+    return;
+  }
+  std::unordered_set<std::string> parents;
+  for (const DescriptionJoint& joint : description.joints) parents.insert(joint.parent);
+  std::vector<std::string> leaves;
+  for (const std::string& link : description.links)
+    if (!parents.count(link) && leaves.size() < 8) leaves.push_back(link);
+  for (std::size_t i = 0; i < description.links.size() && i < 16; ++i) {
+    for (const std::string& leaf : leaves) {
+      try {
+        (void)chain_between(description, description.links[i], leaf);
+      } catch (const InputError&) {
+      }
+    }
+  }
+  std::string palm = description.links.empty() ? "" : description.links.front();
+  for (const DescriptionJoint& joint : description.joints)
+    if (joint.type == JointType::kRevolute || joint.type == JointType::kContinuous) {
+      palm = joint.parent;
+      break;
+    }
+  const std::string hand_file = folder + stem + "-hand.yaml";
+  for (std::size_t i = 0; i <= leaves.size(); ++i) {
+    const std::vector<std::string> tips =
+        i < leaves.size()
+            ? std::vector<std::string>{leaves[i]}
+            : std::vector<std::string>(
+                  leaves.begin(), leaves.begin() + std::min<std::ptrdiff_t>(5, std::ssize(leaves)));
+    try {
+      (void)parse_hand_yaml(description_hand_yaml(name, palm, tips), hand_file);
+    } catch (const InputError&) {
+    }
   }
 }
 

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness (docs/reliability.md) for SECONDS, then minimises its corpus.
-#   fuzz/run.sh minibex|hand_yaml|grasp_yaml|checkpoint SECONDS [BUILD_DIR]
+#   fuzz/run.sh minibex|hand_yaml|grasp_yaml|checkpoint|robot_description SECONDS [BUILD_DIR]
 # BUILD_DIR (default build-asan) is configured with clang, -DALLGRASP_FUZZ=ON and
 # -DALLGRASP_SANITIZE=address,undefined (scripts/sanitize.sh address does it). The corpus kept in
 # fuzz/corpus/HARNESS grows from the project's own files (bench/, examples/, fuzz/seeds/, and
-# checkpoints written at run time); crashes land in BUILD_DIR/fuzz-artifacts/HARNESS/ and are
-# made regression inputs in fuzz/regressions/HARNESS/ by hand, once understood.
+# checkpoints written at run time; robot_description also from the URDF and MJCF hands of
+# ../shared/data/hands when present, copied into BUILD_DIR at run time); crashes land in
+# BUILD_DIR/fuzz-artifacts/HARNESS/ and are made regression inputs in fuzz/regressions/HARNESS/
+# by hand, once understood.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 harness="${1:?usage: fuzz/run.sh HARNESS SECONDS [BUILD_DIR]}"
@@ -17,6 +19,7 @@ corpus="fuzz/corpus/$harness"
 artifacts="$build/fuzz-artifacts/$harness/"
 mkdir -p "$corpus" "$artifacts"
 seeds=()
+max_len=16384
 case "$harness" in
   minibex) seeds=(bench/systems bench/curves examples) ;;
   hand_yaml | grasp_yaml) seeds=("fuzz/seeds/$harness") ;;
@@ -31,15 +34,32 @@ case "$harness" in
     done
     seeds=("$dir")
     ;;
+  robot_description)
+    seeds=("fuzz/seeds/$harness")
+    # The published hands (about 20 KB each) when the shared data is there; only their URDF
+    # and MJCF files, not their licences.
+    dir="$build/fuzz-seeds/robot_description"
+    rm -rf "$dir" && mkdir -p "$dir"
+    find ../shared/data/hands \( -name '*.urdf' -o -name '*.xml' \) -exec cp {} "$dir" \; 2>/dev/null || true
+    seeds+=("$dir")
+    max_len=32768
+    ;;
   *) echo "run.sh: unknown harness '$harness'" >&2; exit 2 ;;
 esac
 log="$build/fuzz-$harness.log"
-"$fuzzer" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -max_len=16384 -timeout=20 \
+"$fuzzer" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -max_len="$max_len" -timeout=20 \
   -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" >"$log" 2>&1 || {
   tail -n 60 "$log"
   echo "run.sh: $harness found a crash: see $artifacts" >&2
   exit 1
 }
+# The shared hands' text stays in ../shared: inputs grown from them (any sharing a line of 24 or
+# more characters with them) are not kept in the project's corpus; the next run finds them again.
+if [ "$harness" = robot_description ] && [ -n "$(ls "$dir")" ]; then
+  lines="$build/fuzz-seeds/robot_description.lines"
+  cat "$dir"/* | sed 's/^[[:space:]]*//;s/[[:space:]]*$//' | awk 'length >= 24' | sort -u >"$lines"
+  grep -l -r -F -f "$lines" "$corpus" | xargs -r rm -f
+fi
 # Minimise: keep only inputs that add coverage.
 merged="$build/fuzz-merge-$harness"
 rm -rf "$merged" && mkdir -p "$merged"

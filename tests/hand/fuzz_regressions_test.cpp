@@ -41,6 +41,9 @@ TEST(FuzzRegressions, MinibexReader) { EXPECT_GT(replay("minibex", fuzz::minibex
 TEST(FuzzRegressions, HandYaml) { EXPECT_GT(replay("hand_yaml", fuzz::hand_yaml_input), 0); }
 TEST(FuzzRegressions, GraspYaml) { EXPECT_GT(replay("grasp_yaml", fuzz::grasp_yaml_input), 0); }
 TEST(FuzzRegressions, Checkpoint) { EXPECT_GT(replay("checkpoint", fuzz::checkpoint_input), 0); }
+TEST(FuzzRegressions, RobotDescription) {
+  EXPECT_GT(replay("robot_description", fuzz::robot_description_input), 0);
+}
 
 }  // namespace
 }  // namespace allgrasp
