@@ -40,9 +40,13 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
   -DCMAKE_CXX_COMPILER=clang++-14 "${flags[@]}" >/dev/null
 cmake --build "$dir" -j "$jobs" --target "${targets[@]}" -- --no-print-directory
 built=$(date +%s)
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+# Reports name file:line through llvm-14's symbolizer, which Debian's llvm-14 installs off PATH.
+symbolizer=""
+[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ] &&
+  symbolizer=":external_symbolizer_path=/usr/lib/llvm-14/bin/llvm-symbolizer"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1$symbolizer"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1$symbolizer"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1$symbolizer"
 work="$dir/sanitize-run"
 rm -rf "$work" && mkdir -p "$work"
 program="$dir/allgrasp"
@@ -65,7 +69,7 @@ if [ -n "${SANITIZE_TESTS:-}" ]; then
 fi
 if [ "$kind" = address ]; then
   # Every seed, corpus input and past crash once through its harness (a regression is a crash).
-  for harness in minibex hand_yaml grasp_yaml checkpoint; do
+  for harness in minibex hand_yaml grasp_yaml checkpoint robot_description; do
     inputs=()
     for folder in "fuzz/seeds/$harness" "fuzz/corpus/$harness" "fuzz/regressions/$harness"; do
       [ -d "$folder" ] && inputs+=("$folder")
