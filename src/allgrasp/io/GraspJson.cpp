@@ -152,6 +152,23 @@ nlohmann::json component_extent(const HandModel& hand, const GraspFormulation& f
   return {{"joints", joints}, {"object_origin", origin}};
 }
 
+// What every configuration of a result carries: joints per finger and by name, the object
+// (and wrist) pose and the residuals, in the grasp's units.
+nlohmann::json configuration_fields(const HandModel& hand, const Grasp& grasp,
+                                    const GraspFormulation& f, const HandConfiguration& c) {
+  const double length_unit = grasp.units.metres_per_length();
+  const double angle_unit = grasp.units.radians_per_angle();
+  nlohmann::json j;
+  j["joints"] = joints_json(hand, f, c, angle_unit);
+  j["joint_positions"] = joint_positions_json(hand, f, c, angle_unit);
+  j["object_pose"] = matrix_json(c.object_pose, length_unit);
+  if (grasp.object_in_world)
+    j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
+  const GraspResidual r = grasp_residual(hand, grasp, c);
+  j["residual"] = {{"distance", r.distance / length_unit}, {"normal_angle", r.normal_angle}};
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const GraspFormulation& f,
@@ -168,18 +185,11 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const SolutionBox& s = result.solutions[k];
     const HandConfiguration c = decode_configuration(f, s.box);
-    nlohmann::json j;
+    nlohmann::json j = configuration_fields(hand, grasp, f, c);
     j["box"] = solve_json["solutions"][k]["box"];
     j["certified"] = s.certified;
     j["component"] =
         k < analysis.component_of.size() ? analysis.component_of[k] : static_cast<int>(k);
-    j["joints"] = joints_json(hand, f, c, angle_unit);
-    j["joint_positions"] = joint_positions_json(hand, f, c, angle_unit);
-    j["object_pose"] = matrix_json(c.object_pose, length_unit);
-    if (grasp.object_in_world)
-      j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
-    const GraspResidual r = grasp_residual(hand, grasp, c);
-    j["residual"] = {{"distance", r.distance / length_unit}, {"normal_angle", r.normal_angle}};
     if (collisions) {
       add_collision(j, *collisions, c, length_unit);
       j["box_collision"] = to_string(classify_box(*collisions, f, s.box));
@@ -286,19 +296,8 @@ nlohmann::json grasp_json(const HandModel& hand, const Grasp& grasp, const Grasp
 
 nlohmann::json configuration_json(const HandModel& hand, const Grasp& grasp,
                                   const GraspFormulation& f, const std::vector<double>& point) {
-  const double length_unit = grasp.units.metres_per_length();
-  const double angle_unit = grasp.units.radians_per_angle();
   std::vector<Interval> box(point.begin(), point.end());
-  const HandConfiguration c = decode_configuration(f, Box(std::move(box)));
-  nlohmann::json j;
-  j["joints"] = joints_json(hand, f, c, angle_unit);
-  j["joint_positions"] = joint_positions_json(hand, f, c, angle_unit);
-  j["object_pose"] = matrix_json(c.object_pose, length_unit);
-  if (grasp.object_in_world)
-    j["wrist_pose"] = matrix_json(*grasp.object_in_world * c.object_pose.inverse(), length_unit);
-  const GraspResidual r = grasp_residual(hand, grasp, c);
-  j["residual"] = {{"distance", r.distance / length_unit}, {"normal_angle", r.normal_angle}};
-  return j;
+  return configuration_fields(hand, grasp, f, decode_configuration(f, Box(std::move(box))));
 }
 
 std::string path_csv(const nlohmann::json& result) {
