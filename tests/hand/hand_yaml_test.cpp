@@ -399,6 +399,16 @@ TEST(HandYaml, Couplings) {
                     "missing");
   EXPECT_HAND_ERROR(replace(kHand, c, "couplings: {finger: index}"), "couplings",
                     "expected a list");
+  // Quoted, numbers are joint names (LEAP's joints are named "0" to "15"), as `plant` writes.
+  const Grasp named = parse_grasp_yaml(
+      replace(kGrasp, "couplings: [{finger: thumb, joints: [3, 4]}]",
+              "couplings: [{joints: [\"2\", \"3\"]}, {joints: ['6', '7'], offset: 0.1}]"),
+      "g.yaml");
+  ASSERT_EQ(named.couplings.size(), 2u);
+  EXPECT_EQ(named.couplings[0].first, "2");
+  EXPECT_EQ(named.couplings[0].second, "3");
+  EXPECT_EQ(named.couplings[1].first, "6");
+  EXPECT_EQ(named.couplings[1].finger, "");
   // Grasp couplings: joints checked at parse time, finger must have a contact.
   const std::string gc = "couplings: [{finger: thumb, joints: [3, 4]}]";
   EXPECT_GRASP_ERROR(replace(kGrasp, gc, "couplings: [{finger: thumb, joints: [4, 4]}]"),

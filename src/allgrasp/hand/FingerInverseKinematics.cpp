@@ -20,6 +20,9 @@ Vector scaled_vector(const Eigen::Vector3d& v, const Interval& scale) {
   return {Interval(v.x()) * scale, Interval(v.y()) * scale, Interval(v.z()) * scale};
 }
 
+// Pieces of a general finger's first joint contracted apart (ChainInverseKinematics).
+constexpr int kChainSlices = 8;
+
 // atan2(s, c) over the box, on the branch of its centre; the whole line when the box holds
 // the origin.
 Interval direction(const Interval& c, const Interval& s) {
@@ -38,9 +41,11 @@ FingerInverseKinematics::FingerInverseKinematics(const HandModel& hand, const Gr
     finger.variables = v;
     finger.contact_point = scaled_vector(grasp.contacts[j].point, inverse_scale);
     finger.object_normal = f.object_normals[j];
-    // A general finger takes part in the pose's enclosure (its fingertip and normal) only.
+    // A general finger: the chain sweep (ChainInverseKinematics).
     finger.paper = hand.fingers[v.finger].paper.has_value();
     if (!finger.paper) {
+      finger.chain = static_cast<int>(chains_.size());
+      chains_.emplace_back(hand.fingers[v.finger], v, f.length_scale, f.object_normals[j]);
       fingers_.push_back(finger);
       continue;
     }
@@ -188,11 +193,15 @@ void FingerInverseKinematics::contract(Box& box) {
   // Pose to joints to fingertips to pose, while the pose still shrinks.
   for (int round = 0; round < 6; ++round) {
     const Box before = box;
-    for (const auto& finger : fingers_)
-      if (finger.paper && !contract_finger(finger, box)) {
+    for (const auto& finger : fingers_) {
+      const bool fits = finger.paper ? contract_finger(finger, box)
+                                     : chains_[static_cast<std::size_t>(finger.chain)].contract(
+                                           box, kChainSlices);
+      if (!fits) {
         box.set_empty();
         return;
       }
+    }
     if (!contract_pose(box)) {
       box.set_empty();
       return;
@@ -207,20 +216,28 @@ void FingerInverseKinematics::contract(Box& box) {
   }
 }
 
-bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
+bool FingerInverseKinematics::place_contact(const Finger& f, Box& box) const {
   const FingerVariables& v = f.variables;
   // The contact point x = o0 + O x^ and the opposed object normal v = -O n^ (palm frame).
-  Vector point, normal;
   for (int k = 0; k < 3; ++k) {
     const Interval a = box[o1_[k]], b = box[o2_[k]], c = box[o3_[k]];
     const Eigen::Vector3d& n = f.object_normal;
-    normal[k] = intersect(box[v.opposed_normal[k]],
-                          -(Interval(n.x()) * a + Interval(n.y()) * b + Interval(n.z()) * c));
-    point[k] = intersect(box[v.fingertip[k]], box[origin_[k]] + f.contact_point[0] * a +
-                                                  f.contact_point[1] * b + f.contact_point[2] * c);
-    if (normal[k].is_empty() || point[k].is_empty()) return false;
-    box[v.opposed_normal[k]] = normal[k];
-    box[v.fingertip[k]] = point[k];
+    if (!box[v.opposed_normal[k]].intersect_with(
+            -(Interval(n.x()) * a + Interval(n.y()) * b + Interval(n.z()) * c)) ||
+        !box[v.fingertip[k]].intersect_with(box[origin_[k]] + f.contact_point[0] * a +
+                                            f.contact_point[1] * b + f.contact_point[2] * c))
+      return false;
+  }
+  return true;
+}
+
+bool FingerInverseKinematics::contract_finger(const Finger& f, Box& box) const {
+  const FingerVariables& v = f.variables;
+  if (!place_contact(f, box)) return false;
+  Vector point, normal;
+  for (int k = 0; k < 3; ++k) {
+    point[k] = box[v.fingertip[k]];
+    normal[k] = box[v.opposed_normal[k]];
   }
   const Interval lambda = intersect(box[v.normal_scale], f.normal_scale);
   if (lambda.is_empty()) return false;

@@ -23,6 +23,7 @@
 #include <array>
 #include <vector>
 
+#include "allgrasp/hand/ChainInverseKinematics.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/HandModel.hpp"
 #include "allgrasp/solver/Contractor.hpp"
@@ -41,7 +42,8 @@ class FingerInverseKinematics : public Contractor {
   using Vector = std::array<Interval, 3>;
   struct Finger {
     FingerVariables variables;
-    bool paper = false;         // the paper's finger, with the closed form below; else pose only
+    bool paper = false;         // the paper's finger, with the closed form below; else `chain`'s
+    int chain = -1;             // index in chains_ of a general finger
     Eigen::Vector3d r0, r1, e;  // zero-flexion axis, abduction axis, e = r0 x r1
     Vector base;                // q1, scaled
     Interval proximal, middle;  // l2, l3, scaled
@@ -59,6 +61,8 @@ class FingerInverseKinematics : public Contractor {
   };
   // The coordinates of y in the basis (r0, e, r1), rigorously (the axes are doubles).
   Vector coordinates(const Finger& finger, const Vector& y) const;
+  // The fingertip point and opposed normal from the object pose. False when empty.
+  bool place_contact(const Finger& finger, Box& box) const;
   // False when no configuration of this finger fits the box.
   bool contract_finger(const Finger& finger, Box& box) const;
   // The object frame from the fingertips: O maps contact differences x^_i - x^_0 to P_i - P_0
@@ -80,6 +84,7 @@ class FingerInverseKinematics : public Contractor {
   };
   std::vector<PoseSolve> pose_solves_;
   std::vector<Finger> fingers_;
+  std::vector<ChainInverseKinematics> chains_;
   std::array<int, 3> o1_{}, o2_{}, o3_{}, origin_{};
 };
 

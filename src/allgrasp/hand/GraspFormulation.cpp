@@ -59,7 +59,7 @@ struct ChainKinematics {
 // stays bilinear. Every equation is linear, square or bilinear, and there are as many as
 // auxiliary variables (the system stays square).
 template <class Define>
-ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariables& v,
+ChainKinematics chain_kinematics(const FingerModel& finger, FingerVariables& v,
                                  PolynomialSystem& system, const Interval& inverse_scale,
                                  Define& define) {
   const std::string& n = finger.name;
@@ -91,15 +91,17 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
   };
   // R(u, Theta) x for a vector x of polynomials, through its auxiliary coordinates.
   auto turn_variable = [&](const Eigen::Vector3d& u, const Vector& x, const Polynomial& A,
-                           const Polynomial& B, const std::string& name) {
+                           const Polynomial& B, const std::string& name, int& beta_index,
+                           int& gamma_index) {
     const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
     auto along = [&](const Eigen::Vector3d& axis) {
       return constant(Interval(axis.x())) * x[0] + constant(Interval(axis.y())) * x[1] +
              constant(Interval(axis.z())) * x[2];
     };
     const Polynomial alpha = along(u);
-    const Polynomial beta = var(define(name + "_beta", along(e1)));
-    const Polynomial gamma = var(define(name + "_gamma", along(e2)));
+    beta_index = define(name + "_beta", along(e1));
+    gamma_index = define(name + "_gamma", along(e2));
+    const Polynomial beta = var(beta_index), gamma = var(gamma_index);
     const Polynomial first = A * beta - B * gamma, second = B * beta + A * gamma;
     Vector r;
     for (int k = 0; k < 3; ++k)
@@ -117,6 +119,11 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
     std::vector<Polynomial> A(finger.joints.size()), B(finger.joints.size());
     A[first] = var(v.cosine[first]);
     B[first] = var(v.sine[first]);
+    ChainRunVariables run;
+    run.first = first;
+    run.last = last;
+    run.absolute_cosine.push_back(v.cosine[first]);
+    run.absolute_sine.push_back(v.sine[first]);
     Interval range = limits(first);
     for (int l = first + 1; l <= last; ++l) {
       const double sign = u.dot(finger.joints[static_cast<std::size_t>(l)].axis) > 0 ? 1.0 : -1.0;
@@ -130,6 +137,8 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
       add_arc_limits(system, a, b, range);
       A[l] = var(a);
       B[l] = var(b);
+      run.absolute_cosine.push_back(a);
+      run.absolute_sine.push_back(b);
     }
     const std::string name = n + "_" + std::to_string(last + 1);
     // The point: o_first + sum_l R(Theta_l)(o_{l+1} - o_l) + R(Theta_last)(x - o_last).
@@ -152,9 +161,11 @@ ChainKinematics chain_kinematics(const FingerModel& finger, const FingerVariable
     } else {
       Vector relative;
       for (int k = 0; k < 3; ++k) relative[k] = out.point[k] - constant(o[k]);
-      point = point + turn_variable(u, relative, A[last], B[last], name);
-      out.normal = turn_variable(u, out.normal, A[last], B[last], name + "_normal");
+      point = point + turn_variable(u, relative, A[last], B[last], name, run.beta, run.gamma);
+      out.normal = turn_variable(u, out.normal, A[last], B[last], name + "_normal", run.normal_beta,
+                                 run.normal_gamma);
     }
+    v.runs.insert(v.runs.begin(), run);
     out.point = point;
     rigid = false;
     last = first - 1;
@@ -186,10 +197,13 @@ GraspFormulation formulate_grasp(const HandModel& hand, const Grasp& grasp) {
   auto var = [](int i) { return Polynomial::variable(i); };
   // An auxiliary variable equal to `definition`, its domain the definition's range (within
   // `bound` when given: the range of a wide sum overestimates what the geometry allows).
+  // Widened by 1e-6 on each side: a definition whose range is a point (a coordinate the
+  // geometry keeps at 0, as LEAP's normals have across the abduction axis) would otherwise
+  // put its solutions on the domain's boundary, where certification cannot place them.
   auto define = [&](const std::string& name, const Polynomial& definition,
                     const Interval& bound = Interval::entire()) {
-    const int index =
-        add(name, intersect(definition.evaluate(system.domain()), bound), VariableRole::kAuxiliary);
+    const Interval range = definition.evaluate(system.domain()) + Interval(-1e-6, 1e-6);
+    const int index = add(name, intersect(range, bound), VariableRole::kAuxiliary);
     equal(var(index), definition);
     f.definitions.emplace_back(index, definition);
     return index;

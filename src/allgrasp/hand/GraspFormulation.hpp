@@ -19,6 +19,16 @@
 
 namespace allgrasp {
 
+// A general finger's run of consecutive parallel joints (chain_kinematics), which turns by its
+// absolute angles Theta_l (cosine and sine A_l, B_l; joint `first`'s own at l = first), and the
+// coordinates (beta, gamma) across the run's axis of the chain beyond it, point and normal (-1
+// in the tip's run, whose chain beyond is rigid).
+struct ChainRunVariables {
+  int first = 0, last = 0;
+  std::vector<int> absolute_cosine, absolute_sine;  // for l = first .. last
+  int beta = -1, gamma = -1, normal_beta = -1, normal_gamma = -1;
+};
+
 // Where each unknown of the formulation lives in the system.
 struct FingerVariables {
   int finger = -1;  // index in the hand
@@ -31,7 +41,8 @@ struct FingerVariables {
   std::array<int, 2> absolute_cosine{-1, -1}, absolute_sine{-1, -1};
   int position_lever = -1, normal_lever = -1, normal_scale = -1;
   std::array<int, 3> opposed_normal{};
-  std::array<int, 3> fingertip{};  // the contact point P_j on the fingertip (palm frame)
+  std::array<int, 3> fingertip{};       // the contact point P_j on the fingertip (palm frame)
+  std::vector<ChainRunVariables> runs;  // a general finger's, from the palm to the tip
 };
 
 struct GraspFormulation {

@@ -253,7 +253,9 @@ class Reader {
       } else {
         expect_size(joints, 2, jfield, "two joint names [a, b] (or give 'finger' and numbers)");
         int numbered = 0;
-        if (joints[0].IsScalar() && YAML::convert<int>::decode(joints[0], numbered))
+        // A quoted scalar ("2": LEAP's joints are named by numbers) is a name, never a number.
+        if (joints[0].IsScalar() && joints[0].Tag() != "!" &&
+            YAML::convert<int>::decode(joints[0], numbered))
           fail(join(field, "finger"),
                "missing required field 'finger' (joints given by number "
                "are numbers within a finger)");
