@@ -7,7 +7,8 @@
 # checkpoints written at run time; robot_description also from the URDF and MJCF hands of
 # ../shared/data/hands when present, copied into BUILD_DIR at run time); crashes land in
 # BUILD_DIR/fuzz-artifacts/HARNESS/ and are made regression inputs in fuzz/regressions/HARNESS/
-# by hand, once understood.
+# by hand, once understood. FUZZ_TIMEOUT (default 20) is the wall-clock seconds an input may take:
+# raise it when the fuzzer runs at nice 19 on a busy machine, where a starved input is not slow.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 harness="${1:?usage: fuzz/run.sh HARNESS SECONDS [BUILD_DIR]}"
@@ -40,15 +41,17 @@ case "$harness" in
     # and MJCF files, not their licences.
     dir="$build/fuzz-seeds/robot_description"
     rm -rf "$dir" && mkdir -p "$dir"
-    find ../shared/data/hands \( -name '*.urdf' -o -name '*.xml' \) -exec cp {} "$dir" \; 2>/dev/null || true
+    find ../shared/data/hands \( -name '*.urdf' -o -name '*.xml' \) -exec cp {} "$dir" \; \
+      2>/dev/null || true
     seeds+=("$dir")
     max_len=32768
     ;;
   *) echo "run.sh: unknown harness '$harness'" >&2; exit 2 ;;
 esac
 log="$build/fuzz-$harness.log"
-"$fuzzer" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -max_len="$max_len" -timeout=20 \
-  -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts" >"$log" 2>&1 || {
+"$fuzzer" "$corpus" "${seeds[@]}" -max_total_time="$seconds" -max_len="$max_len" \
+  -timeout="${FUZZ_TIMEOUT:-20}" -rss_limit_mb=2048 -print_final_stats=1 \
+  -artifact_prefix="$artifacts" >"$log" 2>&1 || {
   tail -n 60 "$log"
   echo "run.sh: $harness found a crash: see $artifacts" >&2
   exit 1

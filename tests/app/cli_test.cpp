@@ -410,6 +410,7 @@ TEST_F(Cli, ViewRefusesBadInput) {
   };
   check(view(dir_ / "absent.json"), "absent.json", "cannot read");
   check(view(write("bad.json", "{\"hand\": [1, 2")), "bad.json", "malformed JSON");
+  check(view(write("overflow.json", "{\"hand\": 1e999}")), "overflow.json", "malformed JSON");
   // A finger as `grasp` writes it: its joints at the zero configuration and its contact point.
   std::string finger = "{\"name\": \"index\", \"tip_point\": [0, 80, 0], \"joints\": [";
   for (int j = 0; j < 4; ++j)

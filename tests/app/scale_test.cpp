@@ -327,6 +327,8 @@ TEST_F(Scale, BadCheckpointsAreRefusedNamingTheFile) {
   refused("truncated.checkpoint", good.substr(0, good.size() / 2), "malformed");
   refused("empty.checkpoint", "", "malformed");
   refused("list.checkpoint", "[1, 2]", "format");
+  // A number beyond the double range is JSON that nlohmann refuses with out_of_range.
+  refused("overflow.checkpoint", "{\"box_size\": 0.5e4339259}", "malformed");
   // Right format and system, wrong content.
   const std::string own = path("own.checkpoint");
   ASSERT_EQ(run({"solve", kKin1, "--threads", "1", "--max-boxes", "2", "--checkpoint", own,

@@ -287,7 +287,9 @@ SearchState read_checkpoint(const std::string& path, const std::string& fingerpr
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // Not only parse_error: a number beyond the double range is an out_of_range (fuzzing,
+    // fuzz/regressions/checkpoint).
     throw InputError(path, std::string("malformed checkpoint (not JSON): ") + e.what());
   }
   // Version 2 carries a checksum (version 1 none): a file changed since it was written, or

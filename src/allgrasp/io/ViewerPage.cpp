@@ -645,7 +645,7 @@ std::string viewer_page_from_file(const std::string& result_file,
   nlohmann::json result;
   try {
     result = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: a number like 1e999
     throw InputError(result_file, std::string("malformed JSON: ") + e.what());
   }
   check_viewer_input(result, result_file);
