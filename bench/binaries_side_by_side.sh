@@ -13,7 +13,7 @@ repeat="${4:-3}"
 limit="${5:-600}"
 shift $(($# < 5 ? $# : 5))
 grasps=("$@")
-[ ${#grasps[@]} -eq 0 ] && grasps=("$here/examples/allegro-grasp.yaml" "$here/examples/leap-grasp.yaml")
+[ ${#grasps[@]} -eq 0 ] && grasps=("$here/examples/allegro-grasp.yaml")
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 printf '%-22s %-7s %9s %9s %-9s %7s %9s %9s\n' grasp binary wall cpu status boxes LPs solutions
