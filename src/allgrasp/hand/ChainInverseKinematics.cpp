@@ -329,7 +329,18 @@ bool ChainInverseKinematics::backward(Box& box, const Forward& ahead, Angles& a,
       Vector x;
       Interval along;
     };
-    auto invert = [&](const Vector& y, const Vector& x, int beta, int gamma) -> Beyond {
+    // Before the tip's run, its axis v fixes a component of what this run turns: v . x is the
+    // same for every angle of the tip's run (`invariant`, with w = (u, e1, e2)^-1 v), so
+    // w . (alpha, R(-Theta) (f, g)) = v . x gives Theta through A a + B b = c.
+    const bool before_tip = r + 2 == runs_.size();
+    Vector w{};
+    if (before_tip) {
+      const Eigen::Vector3d& v = runs_.back().axis;
+      w = run.from_frame.solve(constant(v),
+                               {Interval(-2.0, 2.0), Interval(-2.0, 2.0), Interval(-2.0, 2.0)});
+    }
+    auto invert = [&](const Vector& y, const Vector& x, int beta, int gamma,
+                      const Interval& invariant) -> Beyond {
       Interval& last = theta.back();
       if (rigid) {
         const ConstantTurn c(u, x);
@@ -343,6 +354,12 @@ bool ChainInverseKinematics::backward(Box& box, const Forward& ahead, Angles& a,
                      g_prior = turned(c, b, t.A, t.B, last);
       const Vector coordinates = run.from_frame.solve(y, {dot(u, x), f_prior, g_prior});
       if (empty(coordinates)) return {none, Interval::empty()};
+      if (before_tip) {
+        const Interval &f = coordinates[1], &g = coordinates[2];
+        last = solve_turn(w[1] * f + w[2] * g, w[1] * g - w[2] * f,
+                          invariant - w[0] * coordinates[0], last);
+        if (last.is_empty()) return {none, Interval::empty()};
+      }
       last = angle_between(b, c, coordinates[1], coordinates[2], last);
       if (last.is_empty()) return {none, Interval::empty()};
       const Interval A = intersect(t.A, cos(last)), B = intersect(t.B, sin(last));
@@ -354,11 +371,30 @@ bool ChainInverseKinematics::backward(Box& box, const Forward& ahead, Angles& a,
         return {none, Interval::empty()};
       return {run.to_frame.solve({coordinates[0], b, c}, x), coordinates[0]};
     };
+    // v . x for the normal and the point beyond this run, when the tip's run follows it.
+    Interval normal_invariant = Interval::entire(), point_invariant = Interval::entire();
+    if (before_tip) {
+      const Run& tip = runs_.back();
+      const Eigen::Vector3d& v = tip.axis;
+      std::vector<Interval>& tip_theta = a.absolute.back();
+      auto along_v = [&](const Vector& vector, std::size_t k) {
+        const ConstantTurn c(v, vector);
+        const Interval A = intersect(box[tip.variables.absolute_cosine[k]], cos(tip_theta[k])),
+                       B = intersect(box[tip.variables.absolute_sine[k]], sin(tip_theta[k]));
+        return c.along * dot(v, constant(v)) +
+               turned(dot(v, c.in_plane), dot(v, c.across), A, B, tip_theta[k]);
+      };
+      const std::size_t tip_count = tip.ranges.size();
+      normal_invariant = along_v(tip_normal_, tip_count - 1);
+      point_invariant = dot(v, tip.first_point - run.last_point) +
+                        along_v(tip_point_ - tip.last_point, tip_count - 1);
+      for (std::size_t k = 0; k + 1 < tip_count; ++k) point_invariant += along_v(tip.offsets[k], k);
+    }
     const Beyond normal_turn = invert(normal, ahead.normal_beyond[r], run.variables.normal_beta,
-                                      run.variables.normal_gamma);
+                                      run.variables.normal_gamma, normal_invariant);
     if (empty(normal_turn.x)) return false;
-    const Beyond point_turn =
-        invert(rest(count), ahead.beyond[r], run.variables.beta, run.variables.gamma);
+    const Beyond point_turn = invert(rest(count), ahead.beyond[r], run.variables.beta,
+                                     run.variables.gamma, point_invariant);
     if (empty(point_turn.x)) return false;
     const Vector& beyond = point_turn.x;
     // The joints before the last: each turns its offset d_l onto what the others leave.
