@@ -503,6 +503,7 @@ bool ChainInverseKinematics::contract_once(Box& box, Angles& a) const {
 }
 
 bool ChainInverseKinematics::contract(Box& box, int slices) const {
+  if (runs_.empty()) return true;  // no joint (the readers refuse such fingers)
   Angles angles;
   if (!read_angles(box, angles)) return false;
   const int first = runs_.front().variables.first;
