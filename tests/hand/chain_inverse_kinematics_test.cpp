@@ -14,11 +14,13 @@
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/solver/Propagation.hpp"
 #include "allgrasp/system/NormalForm.hpp"
+#include "support/box_holds.hpp"
 #include "support/random.hpp"
 
 namespace allgrasp {
 namespace {
 
+using test::holds;
 using test::Rng;
 using test::uniform;
 
@@ -112,16 +114,6 @@ Box planted_box(const Problem& problem, Rng& rng, double width, double joint_wid
       }
   problem.lifted.complete(box);
   return box;
-}
-
-::testing::AssertionResult holds(const Box& box, const std::vector<double>& point) {
-  if (box.is_empty()) return ::testing::AssertionFailure() << "the box is empty";
-  for (std::size_t i = 0; i < point.size(); ++i)
-    if (!box[i].contains(point[i]))
-      return ::testing::AssertionFailure()
-             << "variable " << i << " = " << point[i] << " is outside [" << box[i].lo() << ", "
-             << box[i].hi() << "]";
-  return ::testing::AssertionSuccess();
 }
 
 TEST(ChainInverseKinematics, KeepsThePlantedConfigurationInEveryBox) {
