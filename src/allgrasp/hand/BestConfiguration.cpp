@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "allgrasp/solver/EquationProjector.hpp"
+#include "allgrasp/solver/LinearRelaxation.hpp"
 
 namespace allgrasp {
 
@@ -92,9 +93,31 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
                                      const SolveResult& result, const GraspObjective& objective,
                                      const BestOptions& options) {
   BestConfiguration out;
+  Incumbent incumbent(lifted.form.system, objective);
+  LinearRelaxationContractor::Options relaxation_options;
+  relaxation_options.square_tangents = search.relaxation.square_tangents;
+  LinearRelaxationContractor relaxation(lifted, relaxation_options);
+  // The larger of two lower bounds: the objective's interval enclosure over the box, and the
+  // least value of a linear minorant of it over the box's linear relaxation (rigorous through
+  // SafeBound). The enclosure ignores that the joints move together on the solution set, so
+  // its slack is of the order of the box's width; the relaxation follows the solution set to
+  // the order of the width squared, which is what closes the gap near the minimum.
+  auto bound_of = [&](const Box& box) {
+    const double plain = objective.lower_bound(box);
+    if (!(plain < BestConfiguration::kInfinity)) return plain;
+    const auto minorant = objective.linear_minorant(box);
+    if (!minorant) return plain;
+    std::vector<double> dense(lifted.size, 0.0);
+    for (const auto& [j, a] : minorant->terms) dense[static_cast<std::size_t>(j)] += a;
+    const double lp = relaxation.minimum(lifted_box(lifted, box), dense);
+    // A checked Farkas ray: the box holds no configuration.
+    if (lp == BestConfiguration::kInfinity) return lp;
+    return std::max(plain,
+                    objective.from_squared((Interval(lp) + Interval(minorant->constant)).lo()));
+  };
   std::vector<Piece> pieces;
   auto add = [&](const Box& box, bool certified) {
-    const double bound = objective.lower_bound(box);
+    const double bound = bound_of(box);
     // +infinity: no point of the box has its joints within their limits, so no configuration.
     if (bound < BestConfiguration::kInfinity) pieces.push_back({box, bound, certified});
   };
@@ -102,7 +125,6 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
   // A stopped search's unsearched boxes are refined like the others: their bounds count too.
   for (const auto& b : result.open_boxes) add(b, false);
 
-  Incumbent incumbent(lifted.form.system, objective);
   double sigma = search.search.sigma;
   double set_aside = BestConfiguration::kInfinity;  // the lowest bound of the boxes set aside
   for (;;) {

@@ -1,7 +1,11 @@
 // The best configuration of a grasp for an objective, globally (issue 26): branch-and-bound
-// over the solution boxes of the complete search. Every box's lower bound is the objective's
-// interval enclosure over it (GraspObjective::lower_bound), so the smallest of them bounds the
-// objective below over every configuration; the incumbent is a configuration on the equations
+// over the solution boxes of the complete search. Every box's lower bound is the larger of the
+// objective's interval enclosure over it (GraspObjective::lower_bound) and the least value of a
+// linear minorant of it over the box's linear relaxation (GraspObjective::linear_minorant,
+// LinearRelaxationContractor::minimum; as IbexOpt bounds an objective: Trombettoni, Araya,
+// Neveu, Chabert, "Inner regions and interval linearizations for global optimization", AAAI
+// 2011), so the smallest of them bounds the objective below over every configuration; the
+// incumbent is a configuration on the equations
 // (minimum-norm Gauss-Newton, residual <= 1e-9) within every inequality, whose value bounds the
 // minimum above. A box whose bound exceeds incumbent - tolerance cannot hold a configuration
 // better by more than the tolerance and is set aside (its bound still counts); the others are

@@ -1,5 +1,7 @@
 #include "allgrasp/io/ObjectiveText.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -121,6 +123,110 @@ Targets targets_from_file(const std::string& path, const HandModel& hand, const 
   return targets;
 }
 
+// The object's extent as the grasp sees it: the farthest contact from its origin (metres).
+double contact_radius(const Grasp& grasp) {
+  double radius = 0;
+  for (const Contact& c : grasp.contacts) radius = std::max(radius, c.point.norm());
+  return radius;
+}
+
+// A rotation from a rotation vector (axis times angle, radians).
+Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle == 0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
+}
+
+// `object:FILE.json`: "object_pose" (4x4 rows), optional "units" and "radius".
+GraspObjective object_from_file(const std::string& path, const Grasp& grasp,
+                                const GraspFormulation& formulation, const std::string& option) {
+  const std::string where = option + " object:" + path;
+  std::ifstream in(path);
+  if (!in) throw InputError(where, "cannot read the file");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where, std::string("not JSON: ") + e.what());
+  }
+  if (!document.is_object() || !document.contains("object_pose"))
+    throw InputError(where, "needs 'object_pose' (a 4x4 matrix, rows)");
+  const Units units = document.contains("units") ? units_from_json(document) : grasp.units;
+  const auto& pose = document["object_pose"];
+  Eigen::Matrix4d m;
+  if (!pose.is_array() || pose.size() != 4)
+    throw InputError(where, "object_pose: must be 4 rows of 4 numbers");
+  for (std::size_t r = 0; r < 4; ++r) {
+    if (!pose[r].is_array() || pose[r].size() != 4)
+      throw InputError(where, "object_pose[" + std::to_string(r) + "]: must be 4 numbers");
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (!pose[r][k].is_number() || !std::isfinite(pose[r][k].get<double>()))
+        throw InputError(where, "object_pose[" + std::to_string(r) + "][" + std::to_string(k) +
+                                    "]: must be a finite number");
+      m(static_cast<long>(r), static_cast<long>(k)) = pose[r][k].get<double>();
+    }
+  }
+  const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
+  if ((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() >
+          1e-6 ||
+      rotation.determinant() < 0)
+    throw InputError(where,
+                     "object_pose: its rotation is not orthonormal and right-handed (to 1e-6)");
+  if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12)
+    throw InputError(where, "object_pose: its last row must be 0 0 0 1");
+  double radius = contact_radius(grasp);
+  if (document.contains("radius")) {
+    const auto& r = document["radius"];
+    if (!r.is_number() || !(r.get<double>() >= 0) || !std::isfinite(r.get<double>()))
+      throw InputError(where, "radius: must be a number >= 0");
+    radius = r.get<double>() * units.metres_per_length();
+  }
+  const Eigen::Vector3d point = m.topRightCorner<3, 1>() * units.metres_per_length();
+  return GraspObjective::object_pose(formulation, rotation, point, radius,
+                                     grasp.units.metres_per_length());
+}
+
+// `object:X,Y,Z` (the origin), `object:X,Y,Z,RX,RY,RZ[@RADIUS]` (the pose, its rotation as a
+// rotation vector in the grasp's angle unit) or `object:FILE.json`.
+GraspObjective object_objective(const std::string& rest, const Grasp& grasp,
+                                const GraspFormulation& formulation, const std::string& option,
+                                const std::string& where) {
+  if (rest.find(',') == std::string::npos && !rest.empty())
+    return object_from_file(rest, grasp, formulation, option);
+  std::string list = rest, radius_text;
+  if (const auto at = rest.find('@'); at != std::string::npos) {
+    list = rest.substr(0, at);
+    radius_text = rest.substr(at + 1);
+  }
+  const auto parts = split(list, ',');
+  if (parts.size() != 3 && parts.size() != 6)
+    throw InputError(where,
+                     "give the object origin as object:X,Y,Z or its pose as "
+                     "object:X,Y,Z,RX,RY,RZ[@RADIUS] (palm frame, " +
+                         grasp.units.length + ", rotation vector in " + grasp.units.angle + ")");
+  if (parts.size() == 3 && !radius_text.empty())
+    throw InputError(where, "@RADIUS goes with an orientation: object:X,Y,Z,RX,RY,RZ@RADIUS");
+  double values[6];
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const auto x = number(parts[k]);
+    if (!x) throw InputError(where, "'" + parts[k] + "' is not a number");
+    values[k] = *x;
+  }
+  const double metres = grasp.units.metres_per_length();
+  const Eigen::Vector3d point = Eigen::Vector3d(values[0], values[1], values[2]) * metres;
+  if (parts.size() == 3) return GraspObjective::object(formulation, point, metres);
+  double radius = contact_radius(grasp);
+  if (!radius_text.empty()) {
+    const auto r = number(radius_text);
+    if (!r || *r < 0) throw InputError(where, "radius '" + radius_text + "' is not a number >= 0");
+    radius = *r * metres;
+  }
+  const Eigen::Vector3d rotation_vector =
+      Eigen::Vector3d(values[3], values[4], values[5]) * grasp.units.radians_per_angle();
+  return GraspObjective::object_pose(formulation, rotation_from_vector(rotation_vector), point,
+                                     radius, metres);
+}
+
 }  // namespace
 
 GraspObjective parse_grasp_objective(const std::string& text, const HandModel& hand,
@@ -146,23 +252,10 @@ GraspObjective parse_grasp_objective(const std::string& text, const HandModel& h
       throw InputError(where, e.what());
     }
   }
-  if (kind == "object") {
-    const auto parts = split(rest, ',');
-    Eigen::Vector3d point;
-    if (parts.size() != 3)
-      throw InputError(
-          where, "give the object origin as object:X,Y,Z (palm frame, " + grasp.units.length + ")");
-    for (int k = 0; k < 3; ++k) {
-      const auto x = number(parts[static_cast<std::size_t>(k)]);
-      if (!x)
-        throw InputError(where, "'" + parts[static_cast<std::size_t>(k)] + "' is not a number");
-      point[k] = *x * grasp.units.metres_per_length();
-    }
-    return GraspObjective::object(formulation, point, grasp.units.metres_per_length());
-  }
+  if (kind == "object") return object_objective(rest, grasp, formulation, option, where);
   throw InputError(where, "unknown objective '" + kind +
                               "': use nearest:NAME=VALUE,..., nearest:FILE.json, limits or "
-                              "object:X,Y,Z");
+                              "object:X,Y,Z[,RX,RY,RZ[@RADIUS]] or object:FILE.json");
 }
 
 }  // namespace allgrasp

@@ -140,13 +140,8 @@ bool LinearRelaxationContractor::certify_infeasible(const std::vector<LinearRow>
   return proves_infeasible(rows, y, box) || proves_infeasible(rows, minus, box);
 }
 
-void LinearRelaxationContractor::contract(Box& box) {
-  if (box.is_empty()) return;
-  // An unbounded column can make an LP unbounded, and its safe bound is -oo anyway: leave
-  // such boxes to propagation and bisection until every variable is bounded.
-  for (const auto& x : box)
-    if (!x.is_bounded()) return;
-  const std::vector<LinearRow> rows = relaxation(box);
+void LinearRelaxationContractor::load_relaxation(const Box& box,
+                                                 const std::vector<LinearRow>& rows) {
   const int n = static_cast<int>(box.size());
   const int m = static_cast<int>(rows.size());
 
@@ -210,6 +205,42 @@ void LinearRelaxationContractor::contract(Box& box) {
   // its time limit (docs/benchmarks.md, "Finite row sides in the LP"). An LP cut short gives no
   // bound, which is always safe.
   lp_->setMaximumIterations(10 * (n + m) + 1000);
+}
+
+double LinearRelaxationContractor::minimum(const Box& box, const std::vector<double>& objective) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (box.is_empty()) return kInfinity;
+  for (const auto& x : box)
+    if (!x.is_bounded()) return -kInfinity;
+  const std::vector<LinearRow> rows = relaxation(box);
+  load_relaxation(box, rows);
+  const int n = static_cast<int>(box.size()), m = static_cast<int>(rows.size());
+  for (int j = 0; j < n && j < static_cast<int>(objective.size()); ++j)
+    lp_->setObjectiveCoefficient(j, objective[static_cast<std::size_t>(j)]);
+  lp_->dual(0, 1);
+  ++statistics_.lp_solved;
+  statistics_.pivots += lp_->numberIterations();
+  // Its basis belongs to another objective: the next contract() starts afresh.
+  basis_rows_ = -1;
+  if (lp_->isProvenPrimalInfeasible())
+    return certify_infeasible(rows, box) ? kInfinity : -kInfinity;
+  if (!lp_->isProvenOptimal()) return -kInfinity;
+  std::vector<double> dense(objective.begin(), objective.end());
+  dense.resize(static_cast<std::size_t>(n), 0.0);
+  const double* duals = lp_->dualRowSolution();
+  return safe_lower_bound(rows, dense, std::vector<double>(duals, duals + m), box);
+}
+
+void LinearRelaxationContractor::contract(Box& box) {
+  if (box.is_empty()) return;
+  // An unbounded column can make an LP unbounded, and its safe bound is -oo anyway: leave
+  // such boxes to propagation and bisection until every variable is bounded.
+  for (const auto& x : box)
+    if (!x.is_bounded()) return;
+  const std::vector<LinearRow> rows = relaxation(box);
+  load_relaxation(box, rows);
+  const int n = static_cast<int>(box.size());
+  const int m = static_cast<int>(rows.size());
   // The relaxation of the next box (or pass) has the same columns and nearly always the same
   // rows: start from the last basis instead of the slack one. Only the LP's speed depends on
   // it; bounds come from SafeBound and infeasibility from a checked Farkas ray as always.

@@ -102,8 +102,14 @@ class LinearRelaxationContractor : public Contractor {
 
   // The rows of the relaxation over a box: the system's rows and the cuts (exposed for tests).
   std::vector<LinearRow> relaxation(const Box& box) const;
+  // A rigorous lower bound of objective . x over the relaxation of the box (SafeBound from the
+  // LP's duals): at most the least value over every solution of the system in the box. +oo
+  // when a checked Farkas ray proves the box holds none, -oo when the LP gives nothing.
+  double minimum(const Box& box, const std::vector<double>& objective);
 
  private:
+  // The relaxation's LP over the box, with a zero objective.
+  void load_relaxation(const Box& box, const std::vector<LinearRow>& rows);
   // Does the LP's infeasibility ray check out as a Farkas certificate over the box?
   bool certify_infeasible(const std::vector<LinearRow>& rows, const Box& box) const;
 
