@@ -7,6 +7,7 @@
 // best configuration, completely. Samples of the curve are distinct grasps within the limits.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -184,6 +185,36 @@ TEST_F(IsolatedBest, LimitsReturnsTheLargerSmallestMargin) {
   EXPECT_GE(objective.reported(best.bound), objective.reported(best.value));
 }
 
+// The object pose nearest the pose of one configuration (its rotation turned 3 degrees about
+// an axis) returns that configuration, with the value computed here: sqrt(|dp|^2 + (2 r
+// sin(angle / 2))^2).
+TEST_F(IsolatedBest, ObjectPoseNearestReturnsTheConfigurationOfThatPose) {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const HandConfiguration c = decode_configuration(*f_, result_->solutions[k].box);
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(3 * M_PI / 180, Eigen::Vector3d(1, 2, -1).normalized())
+            .toRotationMatrix();
+    const Eigen::Matrix3d target = c.object_pose.topLeftCorner<3, 3>() * turn;
+    const Eigen::Vector3d point =
+        c.object_pose.topRightCorner<3, 1>() + Eigen::Vector3d(1e-3, 0, 0);
+    const double radius = 0.05;
+    const GraspObjective objective = GraspObjective::object_pose(*f_, target, point, radius, 1e-3);
+    const BestConfiguration best = best_configuration(*lifted_, *options_, *result_, objective);
+    ASSERT_TRUE(best.found);
+    EXPECT_TRUE(best.certified);
+    EXPECT_LE(best.bound, best.value);
+    const HandConfiguration b = decoded(*f_, g_->hand, best.point);
+    EXPECT_LT(largest_joint_difference(b, in_limits(g_->hand, *f_, c)), 1e-6) << k;
+    // In mm: 1 mm from the origin, 2 * 50 mm * sin(1.5 degrees) from the turn.
+    const double expected = std::hypot(1.0, 2 * 50 * std::sin(1.5 * M_PI / 180));
+    EXPECT_NEAR(best.value, expected, 1e-6) << k;
+    // The origin alone: the same configuration, 1 mm away.
+    const BestConfiguration origin =
+        best_configuration(*lifted_, *options_, *result_, GraspObjective::object(*f_, point, 1e-3));
+    EXPECT_NEAR(origin.value, 1.0, 1e-6) << k;
+  }
+}
+
 // A planted four-finger grasp with one coupling (a curve), searched over the poses near the
 // plant (as grasp_curve_test does), at a coarse sigma.
 struct PlantedCurve {
@@ -261,6 +292,78 @@ TEST(CurveBest, NearestIsNoWorseThanThePlantOrAnyPathPoint) {
   ASSERT_TRUE(on.found);
   EXPECT_LE(on.value, o.tolerance);
   EXPECT_LE(on.bound, on.value);
+}
+
+// The linear minorants the refinement bounds with lie below their objective at every traced
+// configuration of the curve, over boxes of several widths around it (wrong ones would cut the
+// minimum off).
+TEST(CurveBest, LinearMinorantsLieBelowTheObjectiveAtEveryConfiguration) {
+  const PlantedCurve s = search_planted_curve(2031);
+  const HandConfiguration plant = in_limits(s.p.hand, s.f, s.p.configuration);
+  Targets targets = targets_of(s.p.hand, s.f, plant);
+  targets["ring_phi2"].angle += 0.3;
+  targets["index_phi3"].angle -= 0.2;
+  const Eigen::Vector3d point =
+      plant.object_pose.topRightCorner<3, 1>() + Eigen::Vector3d(0.01, -0.02, 0);
+  const Eigen::Matrix3d rotation =
+      plant.object_pose.topLeftCorner<3, 3>() *
+      Eigen::AngleAxisd(0.2, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+  const std::vector<GraspObjective> objectives{
+      GraspObjective::nearest(s.p.hand, s.f, targets), GraspObjective::object(s.f, point, 1),
+      GraspObjective::object_pose(s.f, rotation, point, 0.04, 1)};
+  test::Rng rng(5);
+  int checked = 0;
+  for (const auto& path : s.analysis.paths)
+    for (const auto& x : path.points)
+      for (double width : {1e-4, 1e-2, 0.1, 0.5}) {
+        Box box(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const double offset = test::uniform(rng, -0.5, 0.5) * width;
+          box[i] = Interval(x[i] + offset - width / 2, x[i] + offset + width / 2);
+        }
+        for (std::size_t o = 0; o < objectives.size(); ++o) {
+          const auto value = objectives[o].at(x);
+          const auto minorant = objectives[o].linear_minorant(box);
+          if (!value || !minorant) continue;
+          double linear = minorant->constant;
+          for (const auto& [j, a] : minorant->terms) linear += a * x[static_cast<std::size_t>(j)];
+          // For the object the minorant is of the squared distance.
+          const double g = o == 0 ? *value : *value * *value;
+          EXPECT_LE(linear, g + 1e-12 * (1 + std::abs(g)))
+              << "objective " << o << " width " << width;
+          ++checked;
+        }
+      }
+  EXPECT_GT(checked, 100);
+}
+
+// The object pose nearest a pose off the curve: certified, the proven bound below the value,
+// and the value no worse than any traced configuration's.
+TEST(CurveBest, ObjectPoseIsNoWorseThanAnyPathPoint) {
+  const PlantedCurve s = search_planted_curve(2031);
+  const HandConfiguration plant = in_limits(s.p.hand, s.f, s.p.configuration);
+  const Eigen::Vector3d point =
+      plant.object_pose.topRightCorner<3, 1>() + Eigen::Vector3d(0.004, -0.003, 0.002);
+  const Eigen::Matrix3d rotation =
+      plant.object_pose.topLeftCorner<3, 3>() *
+      Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 0, 1).normalized()).toRotationMatrix();
+  const GraspObjective objective = GraspObjective::object_pose(s.f, rotation, point, 0.03, 1e-3);
+  BestOptions o;
+  o.tolerance = 1e-4;  // mm
+  const BestConfiguration best = best_configuration(s.lifted, s.options, s.result, objective, o);
+  ASSERT_TRUE(best.found);
+  EXPECT_TRUE(best.certified) << "gap " << best.value - best.bound;
+  EXPECT_LE(best.bound, best.value);
+  int points = 0;
+  for (const auto& path : s.analysis.paths)
+    for (std::size_t k = 0; k < path.points.size(); ++k) {
+      if (k < path.admissible.size() && !path.admissible[k]) continue;
+      const auto value = objective.at(path.points[k]);
+      if (!value) continue;
+      ++points;
+      EXPECT_LE(best.value, *value + o.tolerance) << "path point " << k;
+    }
+  EXPECT_GT(points, 2);
 }
 
 TEST(CurveBest, ABudgetTooSmallIsNotCertifiedAndKeepsItsBound) {

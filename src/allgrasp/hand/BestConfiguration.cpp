@@ -110,8 +110,9 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
     std::vector<double> dense(lifted.size, 0.0);
     for (const auto& [j, a] : minorant->terms) dense[static_cast<std::size_t>(j)] += a;
     const double lp = relaxation.minimum(lifted_box(lifted, box), dense);
-    // A checked Farkas ray: the box holds no configuration.
+    // A checked Farkas ray: the box holds no configuration. (-infinity: the LP gave nothing.)
     if (lp == BestConfiguration::kInfinity) return lp;
+    if (!std::isfinite(lp)) return plain;
     return std::max(plain,
                     objective.from_squared((Interval(lp) + Interval(minorant->constant)).lo()));
   };

@@ -63,6 +63,20 @@ Targets targets_from_text(const std::string& list, double radians, const std::st
   return targets;
 }
 
+bool in_grasp(const Grasp& grasp, const std::string& finger) {
+  for (const Contact& c : grasp.contacts)
+    if (c.finger == finger) return true;
+  return false;
+}
+
+// The hand's finger with a joint of that name (-1: none).
+int finger_of_joint(const HandModel& hand, const std::string& joint) {
+  for (std::size_t f = 0; f < hand.fingers.size(); ++f)
+    for (const auto& j : hand.fingers[f].joints)
+      if (j.name == joint) return static_cast<int>(f);
+  return -1;
+}
+
 Targets targets_from_file(const std::string& path, const HandModel& hand, const Grasp& grasp,
                           const std::string& option) {
   // Errors name the option and the file: "--best nearest:q.json: ...".
@@ -87,7 +101,14 @@ Targets targets_from_file(const std::string& path, const HandModel& hand, const 
   if (document.contains("joint_positions")) {
     const auto& positions = document["joint_positions"];
     if (!positions.is_object()) throw InputError(where, "joint_positions: must be an object");
-    for (const auto& [name, value] : positions.items()) add(name, value, "joint_positions." + name);
+    // The hand's whole pose may be given (where it is now): joints of fingers the grasp does
+    // not use are left out, names of no joint of the hand are refused (by nearest()).
+    for (const auto& [name, value] : positions.items()) {
+      const int finger = finger_of_joint(hand, name);
+      if (finger >= 0 && !in_grasp(grasp, hand.fingers[static_cast<std::size_t>(finger)].name))
+        continue;
+      add(name, value, "joint_positions." + name);
+    }
   } else if (document.contains("joints")) {
     // {finger: [angles in chain order]}; fingers the grasp does not use are left out.
     const auto& joints = document["joints"];
@@ -95,9 +116,7 @@ Targets targets_from_file(const std::string& path, const HandModel& hand, const 
     for (const auto& [finger, values] : joints.items()) {
       const int index = hand.find(finger);
       if (index < 0) throw InputError(where, "joints." + finger + ": no such finger");
-      bool in_grasp = false;
-      for (const Contact& c : grasp.contacts) in_grasp = in_grasp || c.finger == finger;
-      if (!in_grasp) continue;
+      if (!in_grasp(grasp, finger)) continue;
       const FingerModel& m = hand.fingers[static_cast<std::size_t>(index)];
       if (!values.is_array() || static_cast<int>(values.size()) != m.joint_count())
         throw InputError(where, "joints." + finger + ": must be a list of " +
