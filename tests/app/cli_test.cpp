@@ -433,6 +433,68 @@ TEST_F(Cli, ViewRefusesBadInput) {
                                                "\"point\": [0,0,0], \"normal\": [0,0,1]}], "
                                                "\"solutions\": [{\"object_pose\": " +
                                                pose + ", \"joints\": {\"index\": [0, 1, 2, 3]}}]}");
+  // The planner's answers (grasp --best, --samples), each field the page reads.
+  const json good_result = json::parse(read_text(good));
+  const json configuration = good_result["solutions"][0];
+  json sample = configuration;
+  sample["component"] = 0;
+  sample["residual"] = {{"equations", 1e-12}};
+  json best = configuration;
+  best.update(json{{"objective", "limits"},
+                   {"found", true},
+                   {"certified", true},
+                   {"value", 0.25},
+                   {"bound", 0.25}});
+  auto with = [&](const std::string& key, const json& value) {
+    json r = good_result;
+    r[key] = value;
+    return r.dump();
+  };
+  auto changed = [](json j, const json::json_pointer& at, const json& value) {
+    json& parent = j[at.parent_pointer()];
+    if (value.is_null() && parent.is_array())
+      parent.erase(std::stoul(at.back()));
+    else if (value.is_null())
+      parent.erase(at.back());
+    else
+      j[at] = value;
+    return j;
+  };
+  check(view(write("best-number.json", with("best", 3))), "best-number.json",
+        "field 'best': expected an object");
+  check(view(write("best-found.json", with("best", changed(best, "/found"_json_pointer, "yes")))),
+        "best-found.json", "field 'best.found': expected true or false");
+  check(view(write("best-joints.json",
+                   with("best", changed(best, "/joints"_json_pointer, json::object())))),
+        "best-joints.json", "field 'best.joints.index': missing");
+  check(view(write("best-value.json", with("best", changed(best, "/value"_json_pointer, "0.2")))),
+        "best-value.json", "field 'best.value': expected a number");
+  check(view(write("best-bound.json", with("best", changed(best, "/bound"_json_pointer, "x")))),
+        "best-bound.json", "field 'best.bound': expected a number");
+  check(view(write("samples-object.json", with("samples", sample))), "samples-object.json",
+        "field 'samples': expected an array");
+  check(view(write(
+            "samples-joints.json",
+            with("samples",
+                 json::array({sample, changed(sample, "/joints/index/3"_json_pointer, nullptr)})))),
+        "samples-joints.json", "field 'samples[1].joints.index': expected 4 numbers");
+  check(
+      view(write("samples-component.json",
+                 with("samples", json::array({changed(sample, "/component"_json_pointer, 0.5)})))),
+      "samples-component.json", "field 'samples[0].component': expected an integer");
+  check(view(write("samples-residual.json",
+                   with("samples",
+                        json::array({changed(sample, "/residual"_json_pointer, json::object())})))),
+        "samples-residual.json", "field 'samples[0].residual.equations': missing");
+  // Without a configuration, best needs none; with them all, the page is made.
+  if (fs::exists("/usr/share/javascript/three/three.min.js")) {
+    json none = {{"objective", "limits"}, {"found", false}, {"certified", false}};
+    for (const std::string& text :
+         {with("best", none), with("best", best), with("samples", json::array({sample, sample}))}) {
+      const Outcome ok = view(write("planner.json", text));
+      EXPECT_EQ(ok.status, 0) << ok.err << text;
+    }
+  }
   check(run("view " + quoted(good.string()) + " -o " + quoted((dir_ / "p.html").string()) +
             " --three " + quoted((dir_ / "no-three.js").string())),
         "no-three.js", "libjs-three");

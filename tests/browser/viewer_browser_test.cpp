@@ -310,3 +310,77 @@ TEST_F(ViewerBrowser, PageKinematicsAgreeWithTheLibrary) {
 }
 
 }  // namespace
+
+// The planner's answers (grasp --best, --samples): the page lists "best (...)" and "samples
+// (N)", steps through the samples (each with its component, residual and joint values) and
+// shows the best configuration's objective, value, bound and certification.
+TEST_F(ViewerBrowser, ShowsTheBestConfigurationAndTheSamples) {
+  ASSERT_TRUE(fs::exists(kChromium)) << "install the Debian package chromium";
+  json result = planted_curve_result();
+  const json& path = result["components"][0]["path"];
+  json samples = json::array();
+  for (int p : {3, 17, 31})
+    samples.push_back({{"joints", path[p]["joints"]},
+                       {"object_pose", path[p]["object_pose"]},
+                       {"residual", {{"equations", 1e-12 * (p + 1)}, {"distance", 1e-13}}},
+                       {"component", p == 31 ? 1 : 0},
+                       {"solution", p / 13}});
+  result["samples"] = samples;
+  result["best"] = {{"objective", "limits"},
+                    {"sense", "maximise"},
+                    {"unit", "fraction of the joint's range"},
+                    {"tolerance", 0.001},
+                    {"found", true},
+                    {"complete", true},
+                    {"certified", true},
+                    {"bound", 0.25},
+                    {"value", 0.2497},
+                    {"gap", 0.0003},
+                    {"residual", {{"equations", 2e-15}}},
+                    {"joints", path[25]["joints"]},
+                    {"object_pose", path[25]["object_pose"]}};
+  const fs::path file = dir_ / "planner.json", page = dir_ / "page.html";
+  std::ofstream(file) << result.dump(1);
+  ASSERT_EQ(run(quoted(ALLGRASP_BINARY) + " view " + quoted(file.string()) + " -o " +
+                quoted(page.string())),
+            0);
+  // The joint values as the page writes them (degrees, one decimal).
+  auto joint_line = [](const json& configuration, const std::string& finger) {
+    std::string line = finger + ": ";
+    for (std::size_t q = 0; q < configuration["joints"][finger].size(); ++q) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%s%.1f", q ? ", " : "",
+                    configuration["joints"][finger][q].get<double>());
+      line += value;
+    }
+    return line + " deg";
+  };
+  for (int k = 0; k < 3; ++k) {
+    const std::string text = dom(page, "item=samples&index=" + std::to_string(k));
+    EXPECT_NE(text.find("<option value=\"samples\">samples (3)</option>"), std::string::npos)
+        << text.substr(0, 3000);
+    EXPECT_NE(text.find("<option value=\"best\">best (limits, value 0.249700, bound 0.250000, "
+                        "certified)</option>"),
+              std::string::npos)
+        << text.substr(0, 3000);
+    EXPECT_NE(text.find("samples (3), sample " + std::to_string(k) + " of 3"), std::string::npos)
+        << text.substr(0, 3000);
+    char residual[64];
+    std::snprintf(residual, sizeof residual, "component %d, residual %.5e", k == 2 ? 1 : 0,
+                  samples[k]["residual"]["equations"].get<double>());
+    EXPECT_NE(text.find(residual), std::string::npos) << residual << "\n" << text.substr(0, 3000);
+    EXPECT_NE(text.find(joint_line(samples[k], "finger2")), std::string::npos)
+        << joint_line(samples[k], "finger2") << "\n"
+        << text.substr(0, 3000);
+  }
+  const std::string text = dom(page, "item=best");
+  EXPECT_NE(text.find("objective limits (maximise, fraction of the joint's range)"),
+            std::string::npos)
+      << text.substr(0, 3000);
+  EXPECT_NE(text.find("value 0.249700, bound 0.250000, gap 0.000300000 (tolerance 0.001)"),
+            std::string::npos)
+      << text.substr(0, 3000);
+  EXPECT_NE(text.find("certified, complete"), std::string::npos) << text.substr(0, 3000);
+  EXPECT_NE(text.find(joint_line(result["best"], "finger0")), std::string::npos)
+      << text.substr(0, 3000);
+}

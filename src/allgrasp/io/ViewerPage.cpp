@@ -34,6 +34,8 @@ constexpr const char* kPageHead = R"page(<!DOCTYPE html>
   <p><label>show <select id="items"></select></label></p>
   <div id="controls" style="display:none">
     <input type="range" id="position" min="0" max="1000" value="0">
+    <button id="previous">&lt;</button>
+    <button id="next">&gt;</button>
     <button id="play">play</button>
   </div>
   <div id="info"></div>
@@ -58,13 +60,27 @@ constexpr const char* kPageScript = R"page((function () {
   const contactFingers = R.contacts.map(function (c) { return c.finger; });
   const v3 = function (a) { return new THREE.Vector3(a[0], a[1], a[2]); };
 
-  // What can be shown: every traced curve (a path of configurations), then every solution box.
+  const isNumber = function (x) { return typeof x === 'number' && isFinite(x); };
+  const figure = function (x) { return isNumber(x) ? x.toPrecision(6) : 'none'; };
+
+  // What can be shown: every traced curve (a path of configurations), the best configuration
+  // (grasp --best) and the samples spread over the set (grasp --samples), then every solution
+  // box.
   const items = [];
   (R.components || []).forEach(function (c, i) {
     if (c.path && c.path.length)
       items.push({id: 'curve' + i, label: 'curve ' + i + ' (' + c.path.length + ' points' +
                   (c.closed ? ', closed' : '') + ')', frames: c.path, component: c});
   });
+  const best = R.best;
+  if (best && best.found)
+    items.push({id: 'best', label: 'best (' + best.objective + ', value ' + figure(best.value) +
+                ', bound ' + figure(best.bound) + ', ' +
+                (best.certified ? 'certified' : 'not certified') + ')', frames: [best],
+                best: best});
+  if (R.samples && R.samples.length)
+    items.push({id: 'samples', label: 'samples (' + R.samples.length + ')', frames: R.samples,
+                samples: true});
   R.solutions.forEach(function (s, i) {
     items.push({id: 'solution' + i, label: 'solution ' + i + (s.certified ? ' (certified)' : ''),
                 frames: [s], solution: s});
@@ -99,7 +115,6 @@ constexpr const char* kPageScript = R"page((function () {
     });
     return names;
   }
-  const isNumber = function (x) { return typeof x === 'number' && isFinite(x); };
   const isPoint = function (a) { return Array.isArray(a) && a.length === 3 && a.every(isNumber); };
 
   function poseMatrix(T) {
@@ -338,7 +353,8 @@ constexpr const char* kPageScript = R"page((function () {
       plot.appendChild(e);
       return e;
     }
-    add('text', {x: left, y: 12, 'font-size': 11}, 'joint angles (deg) along the path');
+    add('text', {x: left, y: 12, 'font-size': 11},
+        item.samples ? 'joint angles (deg) by sample' : 'joint angles (deg) along the path');
     add('text', {x: 2, y: y(hi) + 4, 'font-size': 10}, hi.toFixed(0));
     add('text', {x: 2, y: y(lo), 'font-size': 10}, lo.toFixed(0));
     add('line', {x1: left, y1: y(lo), x2: W - right, y2: y(lo), stroke: '#999'});
@@ -357,6 +373,15 @@ constexpr const char* kPageScript = R"page((function () {
     contactFingers.forEach(function (n) {
       const colour = '#' + fingerMaterials[R.hand.fingers.indexOf(fingers[n])].color.getHexString();
       for (let q = 0; q < item.frames[0].joints[n].length; ++q) {
+        // Samples are not in any order along the set: a mark each, no line between them.
+        if (item.samples) {
+          item.frames.forEach(function (f, k) {
+            add('circle', {cx: x(k), cy: y(f.joints[n][q] * degrees), r: 2.5, fill: colour})
+                .appendChild(document.createElementNS(ns, 'title')).textContent =
+                n + ' phi' + (q + 1);
+          });
+          continue;
+        }
         const points = item.frames.map(function (f, k) {
           return x(k).toFixed(1) + ',' + y(f.joints[n][q] * degrees).toFixed(1);
         }).join(' ');
@@ -389,7 +414,22 @@ constexpr const char* kPageScript = R"page((function () {
     const frame = current.frames[index];
     drawFrame(frame);
     drawPlot(current, index);
-    let text = current.label + (last > 0 ? ', point ' + index + ' of ' + (last + 1) : '');
+    let text = current.label + (last > 0 ? (current.samples ? ', sample ' : ', point ') + index +
+                                            ' of ' + (last + 1) : '');
+    if (current.samples)
+      text += '\ncomponent ' + frame.component + ', residual ' +
+              figure(frame.residual && frame.residual.equations);
+    if (current.best) {
+      const b = current.best;
+      text += '\nobjective ' + b.objective + (b.sense ? ' (' + b.sense +
+              (b.unit ? ', ' + b.unit : '') + ')' : '') + '\nvalue ' + figure(b.value) +
+              ', bound ' + figure(b.bound) + ', gap ' + figure(b.gap) +
+              (isNumber(b.tolerance) ? ' (tolerance ' + b.tolerance + ')' : '') + '\n' +
+              (b.certified ? 'certified' : 'not certified') +
+              (b.complete ? ', complete' : ', not complete') +
+              (b.residual && isNumber(b.residual.equations)
+                   ? ', residual ' + figure(b.residual.equations) : '');
+    }
     contactFingers.forEach(function (n) {
       text += '\n' + n + ': ' + frame.joints[n].map(function (a) {
         return (a * angleUnit * 180 / Math.PI).toFixed(1);
@@ -444,6 +484,16 @@ constexpr const char* kPageScript = R"page((function () {
     select(items.find(function (i) { return i.id === list.value; }), 0);
   });
   slider.addEventListener('input', function () { show(slider.value / 1000); });
+  // One point (or sample) back or on.
+  function stepBy(offset) {
+    const last = current.frames.length - 1;
+    if (last < 1) return;
+    const index = Math.max(0, Math.min(last, Math.round(slider.value / 1000 * last) + offset));
+    slider.value = Math.round(1000 * index / last);
+    show(index / last);
+  }
+  document.getElementById('previous').addEventListener('click', function () { stepBy(-1); });
+  document.getElementById('next').addEventListener('click', function () { stepBy(1); });
   let playing = false, lastTime = 0;
   function step(time) {
     if (!playing) return;
@@ -469,10 +519,16 @@ constexpr const char* kPageScript = R"page((function () {
     return;
   }
   const wanted = items.find(function (i) { return i.id === params.get('item'); }) || items[0];
-  const position = Math.max(0, Math.min(1, parseFloat(params.get('pos')) || 0));
+  // ?index=K opens at the K-th point (or sample) of the item, ?pos=P at a fraction of it.
+  const last = wanted.frames.length - 1;
+  const index = parseInt(params.get('index'), 10);
+  const position = index >= 0 && last > 0 ? Math.min(1, index / last)
+                                          : Math.max(0, Math.min(1, parseFloat(params.get('pos')) || 0));
   select(wanted, position);
   status.textContent = R.status + ', dimension ' + R.dimension + ', ' + R.solutions.length +
-                       ' solution boxes, ' + (R.components || []).length + ' components';
+                       ' solution boxes, ' + (R.components || []).length + ' components' +
+                       (best && !best.found ? ', best ' + best.objective + ': ' +
+                        (best.complete ? 'no configuration' : 'none found') : '');
   document.title = document.title + ' (ready)';
 })();
 )page";
@@ -516,6 +572,21 @@ class Checker {
               const std::string& key) const {
     if (!member(object, parent, key).is_string())
       fail(field_path(parent, key), "expected a string");
+  }
+  void number(const nlohmann::json& object, const std::string& parent,
+              const std::string& key) const {
+    if (!member(object, parent, key).is_number())
+      fail(field_path(parent, key), "expected a number");
+  }
+  void integer(const nlohmann::json& object, const std::string& parent,
+               const std::string& key) const {
+    if (!member(object, parent, key).is_number_integer())
+      fail(field_path(parent, key), "expected an integer");
+  }
+  void boolean(const nlohmann::json& object, const std::string& parent,
+               const std::string& key) const {
+    if (!member(object, parent, key).is_boolean())
+      fail(field_path(parent, key), "expected true or false");
   }
   void pose(const nlohmann::json& object, const std::string& parent) const {
     const nlohmann::json& rows = member(object, parent, "object_pose");
@@ -603,6 +674,28 @@ void check_viewer_input(const nlohmann::json& result, const std::string& file) {
       const nlohmann::json& path = check.array(components[c], where, "path");
       for (std::size_t p = 0; p < path.size(); ++p)
         check.configuration(path[p], indexed(field_path(where, "path"), p), grasp_fingers);
+    }
+  }
+  // The planner's answers (grasp --best, --samples; PlannerJson.hpp), as the page shows them.
+  if (result.contains("best")) {
+    const nlohmann::json& best = result["best"];
+    check.string(best, "best", "objective");
+    check.boolean(best, "best", "found");
+    check.boolean(best, "best", "certified");
+    if (best.contains("bound")) check.number(best, "best", "bound");
+    if (best["found"].get<bool>()) {
+      check.configuration(best, "best", grasp_fingers);
+      check.number(best, "best", "value");
+    }
+  }
+  if (result.contains("samples")) {
+    const nlohmann::json& samples = check.array(result, "", "samples");
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const std::string where = indexed("samples", k);
+      check.configuration(samples[k], where, grasp_fingers);
+      check.integer(samples[k], where, "component");
+      check.number(check.member(samples[k], where, "residual"), field_path(where, "residual"),
+                   "equations");
     }
   }
   if (result.contains("units")) {

@@ -1,7 +1,7 @@
 // `allgrasp view`: one self-contained HTML page (three.js inlined, the result embedded) that
 // draws a grasp result offline: the palm, the fingers as capsules, the object's contacts and
-// normals for each solution, and for a curve a slider, a play button and a plot of the joint
-// angles along its path.
+// normals for each solution, for a curve a slider, a play button and a plot of the joint
+// angles along its path, and the best configuration and the samples where the result has them.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -13,7 +13,8 @@ namespace allgrasp {
 std::string default_three_js_path();
 
 // Checks that a grasp result holds everything the page reads ("hand", "contacts", "solutions",
-// and the paths of "components"); throws InputError naming `file` and the field otherwise.
+// the paths of "components", and "best" and "samples" where present); throws InputError naming
+// `file` and the field otherwise.
 void check_viewer_input(const nlohmann::json& result, const std::string& file);
 
 // The page for a checked result; `three_js` is the text of three.min.js.
