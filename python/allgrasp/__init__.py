@@ -19,24 +19,32 @@ import os as _os
 
 from . import _core
 from ._core import Grasp, Hand, forward_kinematics, keep_freed_memory_for_reuse, load_grasp, load_hand
-from ._results import (Component, Configuration, CurvePath, GraspResult, SystemResult,
-                       SystemSolution)
+from ._results import (BestConfiguration, Component, Configuration, CurvePath, GraspResult,
+                       SampledConfiguration, SystemResult, SystemSolution)
 
 __all__ = [
-    "Component", "Configuration", "CurvePath", "Grasp", "GraspResult", "Hand", "SystemResult",
-    "SystemSolution", "forward_kinematics", "keep_freed_memory_for_reuse", "load_grasp",
-    "load_hand", "solve_grasp", "solve_system",
+    "BestConfiguration", "Component", "Configuration", "CurvePath", "Grasp", "GraspResult",
+    "Hand", "SampledConfiguration", "SystemResult", "SystemSolution", "forward_kinematics",
+    "keep_freed_memory_for_reuse", "load_grasp", "load_hand", "solve_grasp", "solve_system",
 ]
 
 
 def solve_grasp(grasp, sigma=None, threads=None, time_limit=None, progress=None, *,
-                max_boxes=None, path_spacing=None):
+                max_boxes=None, path_spacing=None, best=None, best_tolerance=None,
+                best_max_boxes=None, samples=0):
     """Every configuration of the grasp's hand realising the grasp, as `allgrasp grasp`.
 
     sigma: width of the solution boxes (default: 1e-6 for isolated configurations, 0.05 for
         curves and surfaces). threads: worker threads (default: all cores). time_limit:
         seconds (default: none), then status 'stopped'. max_boxes: stop after so many boxes.
     path_spacing: arc length between a curve path's points (default: sigma).
+    best: also find the best configuration for an objective, written as the command line's
+        --best takes it: "nearest:NAME=VALUE[@WEIGHT],..." (the grasp's angle unit),
+        "nearest:FILE.json", "limits" or "object:X,Y,Z" (palm frame, the grasp's length
+        unit); result.best. best_tolerance, best_max_boxes: as --best-tolerance (default
+        1e-3) and --best-max-boxes (default 200000). Ctrl-C stops the refinement (best not
+        certified). samples: also give so many configurations spread over the set
+        (result.samples).
     progress: called now and then (in this thread) with a dict of the running statistics
         (boxes_processed, open_boxes, solutions, lp_solved, seconds...); raising
         KeyboardInterrupt from it stops the search (the result so far is returned), any other
@@ -44,7 +52,9 @@ def solve_grasp(grasp, sigma=None, threads=None, time_limit=None, progress=None,
     Returns a GraspResult; result.to_json() is what the command line writes.
     """
     text = _core.solve_grasp(grasp, sigma=sigma, threads=threads, time_limit=time_limit,
-                             max_boxes=max_boxes, path_spacing=path_spacing, progress=progress)
+                             max_boxes=max_boxes, path_spacing=path_spacing, best=best,
+                             best_tolerance=best_tolerance, best_max_boxes=best_max_boxes,
+                             samples=samples, progress=progress)
     return GraspResult(text, grasp.hand.joints)
 
 

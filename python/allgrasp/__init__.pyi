@@ -63,6 +63,34 @@ class Configuration:
     component: int
     box: dict[str, np.ndarray]
 
+class SampledConfiguration:
+    joints: dict[str, np.ndarray]
+    joint_positions: dict[str, float]
+    object_pose: np.ndarray
+    wrist_pose: Optional[np.ndarray]
+    residual: dict[str, float]
+    component: int
+    solution: int
+
+class BestConfiguration:
+    objective: str
+    sense: str
+    unit: str
+    tolerance: float
+    found: bool
+    certified: bool
+    complete: bool
+    value: Optional[float]
+    bound: Optional[float]
+    gap: Optional[float]
+    joints: Optional[dict[str, np.ndarray]]
+    joint_positions: Optional[dict[str, float]]
+    object_pose: Optional[np.ndarray]
+    wrist_pose: Optional[np.ndarray]
+    residual: Optional[dict[str, float]]
+    boxes_processed: int
+    rounds: int
+
 class CurvePath:
     joints: dict[str, np.ndarray]
     object_poses: np.ndarray
@@ -90,6 +118,8 @@ class GraspResult:
     units: dict[str, str]
     configurations: list[Configuration]
     components: list[Component]
+    best: Optional[BestConfiguration]
+    samples: list[SampledConfiguration]
     stats: dict[str, Any]
     json: dict[str, Any]
     @property
@@ -130,6 +160,10 @@ def solve_grasp(
     *,
     max_boxes: Optional[int] = ...,
     path_spacing: Optional[float] = ...,
+    best: Optional[str] = ...,
+    best_tolerance: Optional[float] = ...,
+    best_max_boxes: Optional[int] = ...,
+    samples: int = ...,
 ) -> GraspResult: ...
 def solve_system(
     text_or_path: Union[str, os.PathLike],

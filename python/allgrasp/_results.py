@@ -28,6 +28,15 @@ def _joint_positions(entry, joints, joint_names):
     return positions
 
 
+def _read_configuration(target, entry, fingers, joint_names):
+    """Sets joints, joint_positions, object_pose, wrist_pose and residual from a JSON entry."""
+    target.joints = _finger_joints(entry["joints"], fingers)
+    target.joint_positions = _joint_positions(entry, target.joints, joint_names)
+    target.object_pose = _pose(entry["object_pose"])
+    target.wrist_pose = _pose(entry["wrist_pose"]) if "wrist_pose" in entry else None
+    target.residual = dict(entry["residual"])
+
+
 class Configuration:
     """One hand configuration of a grasp result (one solution box).
 
@@ -46,18 +55,82 @@ class Configuration:
                  "residual", "component", "box")
 
     def __init__(self, entry, fingers, joint_names):
-        self.joints = _finger_joints(entry["joints"], fingers)
-        self.joint_positions = _joint_positions(entry, self.joints, joint_names)
-        self.object_pose = _pose(entry["object_pose"])
-        self.wrist_pose = _pose(entry["wrist_pose"]) if "wrist_pose" in entry else None
+        _read_configuration(self, entry, fingers, joint_names)
         self.certified = bool(entry["certified"])
-        self.residual = dict(entry["residual"])
         self.component = int(entry["component"])
         self.box = {name: np.array(bounds, dtype=float) for name, bounds in entry["box"].items()}
 
     def __repr__(self):
         joints = ", ".join(f"{f}={np.array2string(a, precision=3)}" for f, a in self.joints.items())
         return f"<Configuration {'certified' if self.certified else 'uncertified'} {joints}>"
+
+
+class SampledConfiguration:
+    """A configuration spread over the grasp's set (solve_grasp(samples=N)), refined from a
+    solution box onto the equations and within every limit.
+
+    joints, joint_positions, object_pose, wrist_pose: as Configuration.
+    residual: {'distance', 'normal_angle', 'equations'}; 'equations' is the largest |equation|
+        at it (<= 1e-9, the system's scaled units).
+    component: that of the solution box it was refined from; solution: that box's index.
+    """
+
+    __slots__ = ("joints", "joint_positions", "object_pose", "wrist_pose", "residual",
+                 "component", "solution")
+
+    def __init__(self, entry, fingers, joint_names):
+        _read_configuration(self, entry, fingers, joint_names)
+        self.component = int(entry["component"])
+        self.solution = int(entry["solution"])
+
+    def __repr__(self):
+        return f"<SampledConfiguration component {self.component}>"
+
+
+class BestConfiguration:
+    """The best configuration for an objective (solve_grasp(best=...)), as the JSON's "best"
+    (docs/formats.md, "Best configuration and samples").
+
+    objective (as given), sense ('minimise' or 'maximise'), unit, tolerance.
+    found: a configuration was found; certified: no configuration is better by more than the
+        tolerance; complete: no box that may hold a better one is left unsearched (found False
+        and complete True: the grasp has no configuration).
+    value (None unless found), bound (proven; None when no box was left), gap (None unless
+        both).
+    joints, joint_positions, object_pose, wrist_pose, residual: the configuration, as
+        Configuration (None unless found); residual also has 'equations'.
+    boxes_processed, rounds: the refinement's work.
+    """
+
+    __slots__ = ("objective", "sense", "unit", "tolerance", "found", "certified", "complete",
+                 "value", "bound", "gap", "joints", "joint_positions", "object_pose",
+                 "wrist_pose", "residual", "boxes_processed", "rounds")
+
+    def __init__(self, entry, fingers, joint_names):
+        self.objective = entry["objective"]
+        self.sense = entry["sense"]
+        self.unit = entry["unit"]
+        self.tolerance = float(entry["tolerance"])
+        self.found = bool(entry["found"])
+        self.certified = bool(entry["certified"])
+        self.complete = bool(entry["complete"])
+        self.value = float(entry["value"]) if "value" in entry else None
+        self.bound = float(entry["bound"]) if "bound" in entry else None
+        self.gap = float(entry["gap"]) if "gap" in entry else None
+        self.joints = self.joint_positions = self.object_pose = None
+        self.wrist_pose = self.residual = None
+        if self.found:
+            _read_configuration(self, entry, fingers, joint_names)
+        self.boxes_processed = int(entry["boxes_processed"])
+        self.rounds = int(entry["rounds"])
+
+    def __repr__(self):
+        if not self.found:
+            return (f"<BestConfiguration {self.objective}: "
+                    f"{'no configuration' if self.complete else 'none found'}>")
+        bound = "none" if self.bound is None else f"{self.bound:.6g}"
+        return (f"<BestConfiguration {self.objective}: value {self.value:.6g}, bound {bound}, "
+                f"{'certified' if self.certified else 'not certified'}>")
 
 
 class CurvePath:
@@ -145,6 +218,8 @@ class GraspResult(_Result):
     found so far). dimension: the expected dimension of the configurations (0 isolated, 1
     curves, 2 surfaces). units, configurations (Configuration), components (Component),
     stats (boxes, LPs, seconds...); json (the parsed JSON) and to_json() (its text).
+    best: the BestConfiguration for solve_grasp(best=...), else None. samples: the
+    SampledConfiguration list of solve_grasp(samples=N) (empty without).
     """
 
     def __init__(self, text, joint_names):
@@ -156,6 +231,10 @@ class GraspResult(_Result):
         self.configurations = [Configuration(s, fingers, joint_names)
                                for s in document["solutions"]]
         self.components = [Component(c, fingers) for c in document["components"]]
+        self.best = (BestConfiguration(document["best"], fingers, joint_names)
+                     if "best" in document else None)
+        self.samples = [SampledConfiguration(s, fingers, joint_names)
+                        for s in document.get("samples", [])]
 
     @property
     def paths(self):

@@ -1,7 +1,11 @@
 #include "interruptible_search.hpp"
 
+#include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 namespace py = pybind11;
 
@@ -82,6 +86,48 @@ SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions option
     search.join();
   }
   return search.result();
+}
+
+void interruptible_run(const std::function<void()>& work, std::atomic<bool>& stop) {
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool ended = false;
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      work();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    ended = true;
+    changed.notify_all();
+  });
+  auto join = [&worker] {
+    py::gil_scoped_release release;
+    worker.join();
+  };
+  for (;;) {
+    bool done;
+    {
+      py::gil_scoped_release release;
+      std::unique_lock<std::mutex> lock(mutex);
+      done = changed.wait_for(lock, std::chrono::duration<double>(kPollSeconds),
+                              [&ended] { return ended; });
+    }
+    if (done) break;
+    // Runs the Python signal handlers (main thread only): SIGINT raises KeyboardInterrupt.
+    if (PyErr_CheckSignals() != 0) {
+      py::error_already_set error;
+      stop = true;
+      if (!error.matches(PyExc_KeyboardInterrupt)) {
+        join();
+        throw error;
+      }
+    }
+  }
+  join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace allgrasp::python

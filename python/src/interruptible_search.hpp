@@ -6,6 +6,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <atomic>
+#include <functional>
+
 #include "allgrasp/solver/BranchAndPrune.hpp"
 
 namespace allgrasp::python {
@@ -16,5 +19,11 @@ namespace allgrasp::python {
 // result is returned; any other exception from `progress` stops it and is raised.
 SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions options,
                                 const pybind11::object& progress);
+
+// Runs `work` on a thread of its own while the calling thread, without the interpreter's lock,
+// wakes as often to take Ctrl-C: a KeyboardInterrupt sets `stop`, which `work` heeds by
+// returning what it has so far (as the command line's SIGINT does), and is not raised. `work`
+// must not touch Python objects; an exception it throws is rethrown here.
+void interruptible_run(const std::function<void()>& work, std::atomic<bool>& stop);
 
 }  // namespace allgrasp::python

@@ -4,10 +4,12 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <optional>
 #include <thread>
 
 #include "allgrasp/app/SearchRuns.hpp"
+#include "allgrasp/io/ObjectiveText.hpp"
 #include "allgrasp/solver/ProcessMemory.hpp"
 #include "allgrasp/system/InputError.hpp"
 #include "allgrasp/system/MinibexReader.hpp"
@@ -70,18 +72,63 @@ std::string solve_system(const std::string& text_or_path, bool is_path, std::opt
   return json_text(system_search_json(search, result));
 }
 
+// What the command line's --best, --best-tolerance, --best-max-boxes and --samples take.
+PlannerQueries planner_queries(const std::optional<std::string>& best,
+                               std::optional<double> best_tolerance,
+                               std::optional<long> best_max_boxes, long samples) {
+  PlannerQueries queries;
+  if (best) {
+    if (best->empty())
+      throw InputError("best", "expected an objective (nearest:..., limits or object:X,Y,Z)");
+    queries.best = *best;
+  }
+  if (best_tolerance) {
+    if (!best) throw InputError("best_tolerance", "needs best");
+    if (!(*best_tolerance > 0)) throw InputError("best_tolerance", "must be positive");
+    queries.best_options.tolerance = *best_tolerance;
+  }
+  if (best_max_boxes) {
+    if (!best) throw InputError("best_max_boxes", "needs best");
+    if (*best_max_boxes < 1) throw InputError("best_max_boxes", "must be positive");
+    queries.best_options.max_boxes = *best_max_boxes;
+  }
+  if (samples < 0) throw InputError("samples", "must be non-negative");
+  queries.samples = static_cast<std::size_t>(samples);
+  return queries;
+}
+
 std::string solve_grasp(const PythonGrasp& grasp, std::optional<double> sigma,
                         std::optional<int> threads, std::optional<double> time_limit,
                         std::optional<long> max_boxes, std::optional<double> path_spacing,
-                        const py::object& progress) {
+                        const std::optional<std::string>& best,
+                        std::optional<double> best_tolerance, std::optional<long> best_max_boxes,
+                        long samples, const py::object& progress) {
   if (path_spacing && !(*path_spacing > 0)) throw InputError("path_spacing", "must be positive");
+  PlannerQueries queries = planner_queries(best, best_tolerance, best_max_boxes, samples);
   const GraspSearch search = prepare_grasp_search(
       *grasp.hand, grasp.grasp, search_options(sigma, threads, time_limit, max_boxes),
       sigma.has_value());
+  // Read before the search, so that a bad objective is reported at once.
+  std::optional<GraspObjective> objective;
+  if (!queries.best.empty())
+    objective =
+        parse_grasp_objective(queries.best, *grasp.hand, grasp.grasp, search.formulation, "best");
   const SolveResult result =
       search_input(grasp.grasp.file, search.lifted, search.options, progress);
-  return json_text(
-      grasp_search_json(*grasp.hand, grasp.grasp, search, result, path_spacing.value_or(0)));
+  nlohmann::json json =
+      grasp_search_json(*grasp.hand, grasp.grasp, search, result, path_spacing.value_or(0));
+  if (objective || queries.samples > 0) {
+    // The refinement of the best runs as long as a search: Ctrl-C stops it as it does one.
+    std::atomic<bool> stop{false};
+    queries.best_options.stop_request = &stop;
+    interruptible_run(
+        [&] {
+          add_planner_answers(json, *grasp.hand, grasp.grasp, search.formulation, search.lifted,
+                              search.options, result, objective ? &*objective : nullptr, queries);
+        },
+        stop);
+  }
+  return json_text(json);
 }
 
 }  // namespace
@@ -107,7 +154,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("solve_grasp", &solve_grasp, py::arg("grasp"), py::arg("sigma") = py::none(),
         py::arg("threads") = py::none(), py::arg("time_limit") = py::none(),
         py::arg("max_boxes") = py::none(), py::arg("path_spacing") = py::none(),
-        py::arg("progress") = py::none(), "The JSON text `allgrasp grasp` writes for a grasp.");
+        py::arg("best") = py::none(), py::arg("best_tolerance") = py::none(),
+        py::arg("best_max_boxes") = py::none(), py::arg("samples") = 0,
+        py::arg("progress") = py::none(),
+        "The JSON text `allgrasp grasp` writes for a grasp (with --best and --samples).");
   m.def("keep_freed_memory_for_reuse", &keep_freed_memory_for_reuse,
         R"(Keeps freed memory in the process for reuse instead of returning it to the system at
 once (glibc's malloc settings, process-wide), as the command line does: the LP solver

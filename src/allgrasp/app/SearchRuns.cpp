@@ -1,7 +1,9 @@
 #include "allgrasp/app/SearchRuns.hpp"
 
 #include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/hand/SampleConfigurations.hpp"
 #include "allgrasp/io/GraspJson.hpp"
+#include "allgrasp/io/PlannerJson.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/solver/SolutionPath.hpp"
 #include "allgrasp/system/AngleArc.hpp"
@@ -55,6 +57,28 @@ nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
       path_spacing > 0 ? path_spacing : search.options.search.sigma);
   return grasp_json(hand, grasp, f, result, solution_json(form, result), analysis,
                     search.options.search.sigma);
+}
+
+std::optional<BestConfiguration> add_planner_answers(
+    nlohmann::json& json, const HandModel& hand, const Grasp& grasp,
+    const GraspFormulation& formulation, const LiftedSystem& lifted, const SolverOptions& options,
+    const SolveResult& result, const GraspObjective* objective, const PlannerQueries& queries) {
+  std::optional<BestConfiguration> best;
+  if (objective) {
+    best = best_configuration(lifted, options, result, *objective, queries.best_options);
+    json["best"] = best_json(hand, grasp, formulation, *objective, queries.best, *best,
+                             queries.best_options.tolerance);
+  }
+  if (queries.samples > 0) {
+    const PolynomialSystem& form = lifted.form.system;
+    std::vector<int> component_of;
+    for (const auto& s : json.at("solutions")) component_of.push_back(s.at("component").get<int>());
+    json["samples"] = samples_json(
+        hand, grasp, formulation,
+        sample_configurations(form, form.original_count(), solution_boxes(result), queries.samples),
+        component_of);
+  }
+  return best;
 }
 
 }  // namespace allgrasp

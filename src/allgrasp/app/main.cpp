@@ -13,20 +13,19 @@
 #include <sstream>
 #include <thread>
 
+#include "allgrasp/app/SearchRuns.hpp"
 #include "allgrasp/hand/BestConfiguration.hpp"
 #include "allgrasp/hand/BoxCollision.hpp"
 #include "allgrasp/hand/CollisionFilter.hpp"
 #include "allgrasp/hand/CollisionScene.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
-#include "allgrasp/hand/SampleConfigurations.hpp"
 #include "allgrasp/io/Checkpoint.hpp"
 #include "allgrasp/io/GraspJson.hpp"
 #include "allgrasp/io/GraspOfConfiguration.hpp"
 #include "allgrasp/io/HandSummary.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/io/ObjectiveText.hpp"
-#include "allgrasp/io/PlannerJson.hpp"
 #include "allgrasp/io/SolutionJson.hpp"
 #include "allgrasp/io/ViewerPage.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
@@ -49,12 +48,6 @@ using namespace allgrasp;
 void print_progress(const SolverStatistics& s) {
   std::fprintf(stderr, "\r%ld boxes, %ld open, %ld solutions, %.1f s   ", s.boxes_processed,
                s.open_boxes, s.solutions, s.seconds);
-}
-
-std::vector<Box> solution_boxes(const SolveResult& result) {
-  std::vector<Box> boxes;
-  for (const auto& s : result.solutions) boxes.push_back(s.box);
-  return boxes;
 }
 
 void write_output(const std::string& path, const std::string& text) {
@@ -285,13 +278,6 @@ struct PathOptions {
   bool collision_free = false;  // ... and discard the boxes proven colliding
 };
 
-// What a planner asks besides every configuration (--best, --samples).
-struct PlannerQueries {
-  std::string best;  // the objective ("": none)
-  BestOptions best_options;
-  std::size_t samples = 0;
-};
-
 int run_grasp(const std::string& grasp_file, const std::string& hand_file, SolverOptions options,
               bool sigma_given, std::optional<double> lp_productive, const std::string& json_path,
               const PathOptions& paths, const PlannerQueries& planner, bool table,
@@ -327,24 +313,15 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
       paths.spacing > 0 ? paths.spacing : options.search.sigma);
   auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result), analysis,
                          options.search.sigma, scene ? &*scene : nullptr);
-  if (objective) {
-    BestOptions best_options = planner.best_options;
-    best_options.stop_request = &stop_signal;
-    const BestConfiguration best =
-        best_configuration(lifted, options, result, *objective, best_options);
-    json["best"] =
-        best_json(p.hand, p.grasp, f, *objective, planner.best, best, best_options.tolerance);
+  PlannerQueries queries = planner;
+  queries.best_options.stop_request = &stop_signal;
+  if (const auto best = add_planner_answers(json, p.hand, p.grasp, f, lifted, options, result,
+                                            objective ? &*objective : nullptr, queries))
     std::fprintf(stderr, "%s: best %s: %s, %ld boxes in %d rounds\n", grasp_file.c_str(),
                  planner.best.c_str(),
-                 best.found ? (best.certified ? "certified" : "not certified")
-                            : (best.complete ? "no configuration" : "none found"),
-                 best.boxes_processed, best.rounds);
-  }
-  if (planner.samples > 0)
-    json["samples"] = samples_json(p.hand, p.grasp, f,
-                                   sample_configurations(form.system, form.system.original_count(),
-                                                         solution_boxes(result), planner.samples),
-                                   analysis.component_of);
+                 best->found ? (best->certified ? "certified" : "not certified")
+                             : (best->complete ? "no configuration" : "none found"),
+                 best->boxes_processed, best->rounds);
   if (table) std::cout << grasp_table(json);
   if (!table || !json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   if (!paths.csv.empty()) write_output(paths.csv, path_csv(json));
