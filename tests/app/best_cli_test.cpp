@@ -3,10 +3,8 @@
 // configurations, nearest to the planted one (from its JSON file) returns it, certified, value
 // ~0, and --samples gives the two configurations, each refined and labelled; --table shows both.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,35 +19,23 @@ using nlohmann::json;
 
 const std::string kMa1 = std::string(ALLGRASP_SHARED_DATA) + "/ma1";
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using allgrasp::test::Outcome;
+using allgrasp::test::quoted;
 
 class BestCli : public allgrasp::test::ProgramTest {
  protected:
-  Outcome run(const std::string& arguments) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string limit = fs::exists("/usr/bin/timeout") ? "/usr/bin/timeout 120 " : "";
-    const std::string command = limit + "'" + std::string(ALLGRASP_BINARY) + "' " + arguments +
-                                " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
-    const int raw = std::system(command.c_str());
-    Outcome r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = read_text(out);
-    r.err = read_text(err);
-    return r;
-  }
+  // A search of the MA-I grasp takes seconds; under a loaded machine, more.
+  static constexpr int kSeconds = 120;
 };
 
 TEST_F(BestCli, MalformedObjectivesAreRefusedNamingTheOption) {
   if (!fs::exists(kMa1)) GTEST_SKIP() << "no MA-I data";
-  const std::string grasp = "grasp '" + kMa1 + "/grasp-points.yaml' --threads 1 --best ";
+  const std::string grasp = "grasp " + quoted(kMa1 + "/grasp-points.yaml") + " --threads 1 --best ";
   for (const std::string objective :
        {"frobnicate", "nearest:", "nearest:ring_phi2", "nearest:ring_phi2=x",
         "nearest:no_such_joint=3", "nearest:ring_phi2=3@-1", "object:1,2", "object:1,2,z",
         "limits:3", "nearest:/no/such/file.json"}) {
-    const Outcome r = run(grasp + "'" + objective + "'");
+    const Outcome r = run(grasp + quoted(objective), kSeconds);
     EXPECT_EQ(r.status, 2) << objective << ": " << r.err;
     EXPECT_NE(r.err.find("--best"), std::string::npos) << objective << ": " << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << objective << ": one line, " << r.err;
@@ -62,8 +48,9 @@ TEST_F(BestCli, NearestThePlantReturnsItAndSamplesGiveBothConfigurations) {
   const std::string plant = kMa1 + "/grasp-points.plant.json";
   const fs::path result = dir_ / "result.json";
   const Outcome r =
-      run("grasp '" + kMa1 + "/grasp-points.yaml' --threads 2 --best 'nearest:" + plant +
-          "' --samples 5 --table --json '" + result.string() + "'");
+      run("grasp " + quoted(kMa1 + "/grasp-points.yaml") + " --threads 2 --best " +
+              quoted("nearest:" + plant) + " --samples 5 --table --json " + quoted(result.string()),
+          kSeconds);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best nearest:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("2 samples"), std::string::npos) << r.out;

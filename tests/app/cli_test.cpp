@@ -3,12 +3,10 @@
 // line on stderr naming the file (and the line where there is one); `normal-form` prints
 // Minibex that reads back.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,18 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  int status = -1;  // exit status (124: timed out), -1 when the program did not exit normally
-  std::string out, err;
-};
-
+using allgrasp::test::Outcome;
+using allgrasp::test::quoted;
 using allgrasp::test::read_text;
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 class Cli : public allgrasp::test::ProgramTest {
  protected:
@@ -47,22 +36,6 @@ class Cli : public allgrasp::test::ProgramTest {
     const fs::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
-  }
-
-  // Runs `allgrasp <arguments>` (already quoted) with stdout and stderr to files.
-  Outcome run(const std::string& arguments) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    // A time limit so that a hanging program fails the test instead of blocking it.
-    const std::string limit = fs::exists("/usr/bin/timeout") ? "/usr/bin/timeout 60 " : "";
-    const std::string command = limit + quoted(ALLGRASP_BINARY) + " " + arguments + " > " +
-                                quoted(out.string()) + " 2> " + quoted(err.string()) +
-                                " < /dev/null";
-    const int raw = std::system(command.c_str());
-    Outcome r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = read_text(out);
-    r.err = read_text(err);
-    return r;
   }
 
   Outcome solve(const fs::path& file, const std::string& options = "") {
