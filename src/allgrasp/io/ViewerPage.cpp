@@ -568,25 +568,22 @@ class Checker {
     for (const auto& x : a)
       if (!x.is_number()) fail(where, "expected " + std::to_string(count) + " numbers");
   }
-  void string(const nlohmann::json& object, const std::string& parent,
-              const std::string& key) const {
-    if (!member(object, parent, key).is_string())
-      fail(field_path(parent, key), "expected a string");
+  // A member of one JSON type: `is` (e.g. &json::is_string) tells, `expected` names the type.
+  void typed(const nlohmann::json& object, const std::string& parent, const std::string& key,
+             bool (nlohmann::json::*is)() const noexcept, const std::string& expected) const {
+    if (!(member(object, parent, key).*is)()) fail(field_path(parent, key), "expected " + expected);
   }
-  void number(const nlohmann::json& object, const std::string& parent,
-              const std::string& key) const {
-    if (!member(object, parent, key).is_number())
-      fail(field_path(parent, key), "expected a number");
+  void string(const nlohmann::json& o, const std::string& parent, const std::string& key) const {
+    typed(o, parent, key, &nlohmann::json::is_string, "a string");
   }
-  void integer(const nlohmann::json& object, const std::string& parent,
-               const std::string& key) const {
-    if (!member(object, parent, key).is_number_integer())
-      fail(field_path(parent, key), "expected an integer");
+  void number(const nlohmann::json& o, const std::string& parent, const std::string& key) const {
+    typed(o, parent, key, &nlohmann::json::is_number, "a number");
   }
-  void boolean(const nlohmann::json& object, const std::string& parent,
-               const std::string& key) const {
-    if (!member(object, parent, key).is_boolean())
-      fail(field_path(parent, key), "expected true or false");
+  void integer(const nlohmann::json& o, const std::string& parent, const std::string& key) const {
+    typed(o, parent, key, &nlohmann::json::is_number_integer, "an integer");
+  }
+  void boolean(const nlohmann::json& o, const std::string& parent, const std::string& key) const {
+    typed(o, parent, key, &nlohmann::json::is_boolean, "true or false");
   }
   void pose(const nlohmann::json& object, const std::string& parent) const {
     const nlohmann::json& rows = member(object, parent, "object_pose");
