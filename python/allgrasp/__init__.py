@@ -42,8 +42,8 @@ def solve_grasp(grasp, sigma=None, threads=None, time_limit=None, progress=None,
         --best takes it: "nearest:NAME=VALUE[@WEIGHT],..." (the grasp's angle unit),
         "nearest:FILE.json", "limits" or "object:X,Y,Z" (palm frame, the grasp's length
         unit); result.best. best_tolerance, best_max_boxes: as --best-tolerance (default
-        1e-3) and --best-max-boxes (default 200000). Ctrl-C stops the refinement (best not
-        certified). samples: also give so many configurations spread over the set
+        1e-3) and --best-max-boxes (default 200000). Ctrl-C, in the search or after it,
+        stops the refinement too (the best so far, not certified). samples: also give so many configurations spread over the set
         (result.samples).
     progress: called now and then (in this thread) with a dict of the running statistics
         (boxes_processed, open_boxes, solutions, lp_solved, seconds...); raising

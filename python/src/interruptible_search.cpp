@@ -49,7 +49,7 @@ constexpr double kPollSeconds = 0.05;
 }  // namespace
 
 SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions options,
-                                const py::object& progress) {
+                                const py::object& progress, std::atomic<bool>* interrupted) {
   LatestStatistics latest;
   const bool reports = !progress.is_none();
   if (reports) options.output.progress = [&latest](const SolverStatistics& s) { latest.put(s); };
@@ -77,7 +77,10 @@ SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions option
         if (auto s = latest.take()) progress(statistics_dict(*s));
     } catch (py::error_already_set& e) {
       stop_and_join();
-      if (e.matches(PyExc_KeyboardInterrupt)) return search.result();
+      if (e.matches(PyExc_KeyboardInterrupt)) {
+        if (interrupted) *interrupted = true;
+        return search.result();
+      }
       throw;
     }
   }

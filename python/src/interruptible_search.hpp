@@ -16,9 +16,12 @@ namespace allgrasp::python {
 // Like solve(system, options). `progress` (None or a callable taking a dict of the running
 // statistics) is called in the calling thread, at most about four times a second. A
 // KeyboardInterrupt, from Ctrl-C or raised by `progress`, stops the search and the stopped
-// result is returned; any other exception from `progress` stops it and is raised.
+// result is returned, and sets `interrupted` where given (so that the steps after the search
+// stop too, as the command line's do after SIGINT); any other exception from `progress` stops
+// it and is raised.
 SolveResult interruptible_solve(const LiftedSystem& system, SolverOptions options,
-                                const pybind11::object& progress);
+                                const pybind11::object& progress,
+                                std::atomic<bool>* interrupted = nullptr);
 
 // Runs `work` on a thread of its own while the calling thread, without the interpreter's lock,
 // wakes as often to take Ctrl-C: a KeyboardInterrupt sets `stop`, which `work` heeds by

@@ -49,9 +49,10 @@ SolverOptions search_options(std::optional<double> sigma, std::optional<int> thr
 // The search, with the input errors it raises (no constraints, an unbounded variable) naming
 // the file they come from, as the command line does.
 SolveResult search_input(const std::string& file, const LiftedSystem& system,
-                         const SolverOptions& options, const py::object& progress) {
+                         const SolverOptions& options, const py::object& progress,
+                         std::atomic<bool>* interrupted = nullptr) {
   try {
-    return interruptible_solve(system, options, progress);
+    return interruptible_solve(system, options, progress, interrupted);
   } catch (const InputError& e) {
     throw InputError(e.where().empty() ? file : file + ": " + e.where(), e.problem());
   }
@@ -113,13 +114,14 @@ std::string solve_grasp(const PythonGrasp& grasp, std::optional<double> sigma,
   if (!queries.best.empty())
     objective =
         parse_grasp_objective(queries.best, *grasp.hand, grasp.grasp, search.formulation, "best");
+  // Set by Ctrl-C in the search or in the refinement of the best, which it stops.
+  std::atomic<bool> stop{false};
   const SolveResult result =
-      search_input(grasp.grasp.file, search.lifted, search.options, progress);
+      search_input(grasp.grasp.file, search.lifted, search.options, progress, &stop);
   nlohmann::json json =
       grasp_search_json(*grasp.hand, grasp.grasp, search, result, path_spacing.value_or(0));
   if (objective || queries.samples > 0) {
     // The refinement of the best runs as long as a search: Ctrl-C stops it as it does one.
-    std::atomic<bool> stop{false};
     queries.best_options.stop_request = &stop;
     interruptible_run(
         [&] {

@@ -30,6 +30,22 @@ def test_ctrl_c_returns_the_stopped_result(long_grasp):
     assert len(result.json["open_boxes"]) > 0  # the box in hand goes back, with any others
 
 
+def test_ctrl_c_in_the_search_also_stops_the_refinement_of_the_best(long_grasp):
+    # The stopped search's open boxes would be the refinement's (minutes of search) but for
+    # the interrupt, which ends it at once as SIGINT does on the command line.
+    timer = threading.Timer(1.0, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    try:
+        result = allgrasp.solve_grasp(long_grasp, threads=1, best="limits", samples=2)
+    finally:
+        timer.cancel()
+    assert result.status == "stopped"
+    assert time.monotonic() - start < 30
+    assert result.best.rounds == 0 and result.best.boxes_processed == 0
+    assert not result.best.complete and not result.best.certified
+
+
 def test_a_progress_callback_raising_keyboard_interrupt_stops_the_search(long_grasp):
     seen = []
 
