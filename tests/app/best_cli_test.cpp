@@ -6,8 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/program_test_support.hpp"
 
@@ -34,12 +37,48 @@ TEST_F(BestCli, MalformedObjectivesAreRefusedNamingTheOption) {
   for (const std::string objective :
        {"frobnicate", "nearest:", "nearest:ring_phi2", "nearest:ring_phi2=x",
         "nearest:no_such_joint=3", "nearest:ring_phi2=3@-1", "object:1,2", "object:1,2,z",
-        "limits:3", "nearest:/no/such/file.json"}) {
+        "limits:3", "nearest:/no/such/file.json", "object:1,2,3,4", "object:1,2,3@5",
+        "object:1,2,3,0,0,0@-1", "object:1,2,3,0,x,0", "object:/no/such/pose.json"}) {
     const Outcome r = run(grasp + quoted(objective), kSeconds);
     EXPECT_EQ(r.status, 2) << objective << ": " << r.err;
     EXPECT_NE(r.err.find("--best"), std::string::npos) << objective << ": " << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << objective << ": one line, " << r.err;
     EXPECT_TRUE(r.out.empty()) << objective;
+  }
+}
+
+// object:FILE.json takes a configuration's object_pose: the planted one returns the planted
+// configuration at distance ~0; a pose that is no rotation, or no pose, is refused naming the file.
+TEST_F(BestCli, ObjectPoseFromAFile) {
+  if (!fs::exists(kMa1)) GTEST_SKIP() << "no MA-I data";
+  const std::string grasp = "grasp " + quoted(kMa1 + "/grasp-points.yaml") + " --threads 2 ";
+  const fs::path result = dir_ / "result.json";
+  const Outcome r = run(grasp + "--best " + quoted("object:" + kMa1 + "/grasp-points.plant.json") +
+                            " --json " + quoted(result.string()),
+                        kSeconds);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json best = json::parse(read_text(result)).at("best");
+  EXPECT_TRUE(best.at("certified").get<bool>());
+  EXPECT_EQ(best.at("unit"), "mm");
+  EXPECT_LT(best.at("value").get<double>(), 1e-6);
+  const json planted = json::parse(read_text(kMa1 + "/grasp-points.plant.json")).at("joints");
+  for (const auto& [finger, angles] : planted.items())
+    for (std::size_t q = 0; q < angles.size(); ++q)
+      EXPECT_NEAR(best.at("joints").at(finger)[q].get<double>(), angles[q].get<double>(), 1e-6);
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"{\"object_pose\": [[1,0,0,0],[0,2,0,0],[0,0,1,0],[0,0,0,1]]}", "orthonormal"},
+      {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}", "last row"},
+      {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}", "4 rows"},
+      {"{\"joints\": {}}", "object_pose"},
+      {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"radius\": -1}", "radius"},
+      {"[1, 2", "not JSON"}};
+  for (const auto& [text, what] : bad) {
+    const fs::path file = dir_ / "pose.json";
+    std::ofstream(file) << text;
+    const Outcome e = run(grasp + "--best " + quoted("object:" + file.string()), kSeconds);
+    EXPECT_EQ(e.status, 2) << text << ": " << e.err;
+    EXPECT_NE(e.err.find(file.string()), std::string::npos) << text << ": " << e.err;
+    EXPECT_NE(e.err.find(what), std::string::npos) << text << ": " << e.err;
   }
 }
 

@@ -1,8 +1,10 @@
 // The objective of `allgrasp grasp --best` as written on the command line (docs/cli.md):
 // `nearest:NAME=VALUE[@WEIGHT],...` (joint values in the grasp file's angle unit),
 // `nearest:FILE.json` (a JSON file with "joint_positions" {name: value} or "joints" {finger:
-// [values]}, optional "units" and "weights" {name: weight}), `limits`, or `object:X,Y,Z` (a
-// point in the palm frame, the grasp file's length unit).
+// [values]}, optional "units" and "weights" {name: weight}), `limits`, `object:X,Y,Z` (a
+// point in the palm frame, the grasp file's length unit), `object:X,Y,Z,RX,RY,RZ[@RADIUS]` (a
+// pose, its rotation as a rotation vector in the grasp file's angle unit) or
+// `object:FILE.json` (a JSON file with "object_pose" 4x4, optional "units" and "radius").
 #pragma once
 
 #include <string>
