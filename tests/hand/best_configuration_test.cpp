@@ -250,6 +250,21 @@ PlantedCurve search_planted_curve(unsigned seed) {
   return s;
 }
 
+// The objective at every traced configuration within the limits is at least `value`.
+void expect_no_path_point_better(const PlantedCurve& s, const GraspObjective& objective,
+                                 double value) {
+  int points = 0;
+  for (const auto& path : s.analysis.paths)
+    for (std::size_t k = 0; k < path.points.size(); ++k) {
+      if (k < path.admissible.size() && !path.admissible[k]) continue;
+      const auto at = objective.at(path.points[k]);
+      if (!at) continue;
+      ++points;
+      EXPECT_LE(value, *at) << "path point " << k;
+    }
+  EXPECT_GT(points, 2);
+}
+
 TEST(CurveBest, NearestIsNoWorseThanThePlantOrAnyPathPoint) {
   const PlantedCurve s = search_planted_curve(2031);
   ASSERT_EQ(s.f.expected_dimension, 1);
@@ -275,16 +290,7 @@ TEST(CurveBest, NearestIsNoWorseThanThePlantOrAnyPathPoint) {
   const GraspResidual r = grasp_residual(s.p.hand, s.p.grasp, decoded(s.f, s.p.hand, best.point));
   EXPECT_LT(r.distance, 1e-9);
   EXPECT_LT(r.normal_angle, 1e-9);
-  int points = 0;
-  for (const auto& path : s.analysis.paths)
-    for (std::size_t k = 0; k < path.points.size(); ++k) {
-      if (k < path.admissible.size() && !path.admissible[k]) continue;
-      const auto value = objective.at(path.points[k]);
-      if (!value) continue;
-      ++points;
-      EXPECT_LE(best.value, *value + o.tolerance) << "path point " << k;
-    }
-  EXPECT_GT(points, 2);
+  expect_no_path_point_better(s, objective, best.value + o.tolerance);
   // Nearest the plant itself: the plant, to within the tolerance.
   const GraspObjective at_plant =
       GraspObjective::nearest(s.p.hand, s.f, targets_of(s.p.hand, s.f, plant));
@@ -354,16 +360,7 @@ TEST(CurveBest, ObjectPoseIsNoWorseThanAnyPathPoint) {
   ASSERT_TRUE(best.found);
   EXPECT_TRUE(best.certified) << "gap " << best.value - best.bound;
   EXPECT_LE(best.bound, best.value);
-  int points = 0;
-  for (const auto& path : s.analysis.paths)
-    for (std::size_t k = 0; k < path.points.size(); ++k) {
-      if (k < path.admissible.size() && !path.admissible[k]) continue;
-      const auto value = objective.at(path.points[k]);
-      if (!value) continue;
-      ++points;
-      EXPECT_LE(best.value, *value + o.tolerance) << "path point " << k;
-    }
-  EXPECT_GT(points, 2);
+  expect_no_path_point_better(s, objective, best.value + o.tolerance);
 }
 
 TEST(CurveBest, ABudgetTooSmallIsNotCertifiedAndKeepsItsBound) {

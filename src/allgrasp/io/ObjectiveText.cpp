@@ -77,18 +77,22 @@ int finger_of_joint(const HandModel& hand, const std::string& joint) {
   return -1;
 }
 
+// A JSON file's document; errors name `where` (the option and the file).
+nlohmann::json read_json(const std::string& path, const std::string& where) {
+  std::ifstream in(path);
+  if (!in) throw InputError(where, "cannot read the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where, std::string("not JSON: ") + e.what());
+  }
+}
+
 Targets targets_from_file(const std::string& path, const HandModel& hand, const Grasp& grasp,
                           const std::string& option) {
   // Errors name the option and the file: "--best nearest:q.json: ...".
   const std::string where = option + " nearest:" + path;
-  std::ifstream in(path);
-  if (!in) throw InputError(where, "cannot read the file");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, std::string("not JSON: ") + e.what());
-  }
+  const nlohmann::json document = read_json(path, where);
   if (!document.is_object()) throw InputError(where, "must be a JSON object");
   // The file's own units, else the grasp's.
   const double radians = document.contains("units") ? units_from_json(document).radians_per_angle()
@@ -160,14 +164,7 @@ Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& v) {
 GraspObjective object_from_file(const std::string& path, const Grasp& grasp,
                                 const GraspFormulation& formulation, const std::string& option) {
   const std::string where = option + " object:" + path;
-  std::ifstream in(path);
-  if (!in) throw InputError(where, "cannot read the file");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where, std::string("not JSON: ") + e.what());
-  }
+  const nlohmann::json document = read_json(path, where);
   if (!document.is_object() || !document.contains("object_pose"))
     throw InputError(where, "needs 'object_pose' (a 4x4 matrix, rows)");
   const Units units = document.contains("units") ? units_from_json(document) : grasp.units;
