@@ -79,7 +79,7 @@ CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_l
   }
   const auto json = nlohmann::json::parse(std::ifstream(out));
   run.status = json["status"].get<std::string>();
-  const Units units = units_from_json(json);
+  const Units units = units_from_json(json, out.string());
   std::vector<HandConfiguration> all;
   for (const auto& s : json["solutions"])
     all.push_back(configuration_from_json(s["joints"], s["object_pose"], c.grasp, units));

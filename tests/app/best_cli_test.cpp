@@ -71,7 +71,11 @@ TEST_F(BestCli, ObjectPoseFromAFile) {
       {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}", "4 rows"},
       {"{\"joints\": {}}", "object_pose"},
       {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"radius\": -1}", "radius"},
-      {"[1, 2", "not JSON"}};
+      {"[1, 2", "not JSON"},
+      {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"units\": 3}", "units"},
+      {"{\"object_pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"units\": {\"length\": "
+       "\"cm\"}}",
+       "units.length"}};
   for (const auto& [text, what] : bad) {
     const fs::path file = dir_ / "pose.json";
     std::ofstream(file) << text;

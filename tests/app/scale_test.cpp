@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -81,13 +82,17 @@ class Scale : public allgrasp::test::ProgramTest {
     arguments.insert(arguments.begin(), {"timeout", "120"});  // a hang fails instead of blocking
     return wait(start(arguments));
   }
-  Outcome run_mpi(int ranks, std::vector<std::string> arguments) {
+  // `timeout 120 mpirun -np RANKS allgrasp arguments...`
+  static std::vector<std::string> mpi_command(int ranks, std::vector<std::string> arguments) {
     // CI runs as root, which OpenMPI refuses unless told.
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
     arguments.insert(arguments.begin(), {"timeout", "120", "mpirun", "-np", std::to_string(ranks),
                                          "--oversubscribe", ALLGRASP_BINARY});
-    return wait(start(arguments));
+    return arguments;
+  }
+  Outcome run_mpi(int ranks, std::vector<std::string> arguments) {
+    return wait(start(mpi_command(ranks, std::move(arguments))));
   }
   json read_json(const std::string& name) { return json::parse(read_text(dir_ / name)); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -306,6 +311,63 @@ TEST_F(Scale, MpiCheckpointResumesInOneProcess) {
             0);
   ASSERT_EQ(run({"solve", kKin1, "--threads", "2", "--json", path("full.json")}).status, 0);
   expect_same_solutions(read_json("full.json"), read_json("resumed.json"));
+}
+
+// The process of MPI rank `rank` whose command line holds `marker` (mpirun gives each rank
+// its number in the environment), or -1.
+pid_t rank_process(const std::string& marker, int rank) {
+  const std::string nul(1, '\0'), wanted = nul + "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + nul;
+  std::error_code error;
+  for (fs::directory_iterator it("/proc", error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (read_text(it->path() / "cmdline").find(marker) == std::string::npos) continue;
+    if ((nul + read_text(it->path() / "environ")).find(wanted) != std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+// Issue #28: an MPI rank killed mid-search (a worker, then rank 0, which writes the
+// checkpoints) stops the run with an error instead of hanging, and the last checkpoint, whole,
+// resumes in one process to the uninterrupted answer.
+TEST_F(Scale, MpiRankKilledStopsTheRunAndTheCheckpointResumes) {
+  const std::string system = platform_octant();
+  ASSERT_EQ(run({"solve", system, "--threads", "2", "--json", path("full.json")}).status, 0);
+  for (const int victim : {1, 0}) {
+    SCOPED_TRACE("rank " + std::to_string(victim) + " killed");
+    const std::string checkpoint = path("rank" + std::to_string(victim) + ".checkpoint");
+    const std::string killed = path("killed" + std::to_string(victim) + ".json");
+    const pid_t job = start(mpi_command(3, {"solve", system, "--threads", "1", "--checkpoint",
+                                            checkpoint, "--checkpoint-interval", "0.05",
+                                            "--json", killed}));
+    // Kill once a checkpoint written after the work began is there (its content is no longer
+    // that of the first, written before any box was searched).
+    std::string first;
+    const auto begin = std::chrono::steady_clock::now();
+    for (;;) {
+      ASSERT_LT(std::chrono::steady_clock::now() - begin, std::chrono::seconds(60))
+          << "no second checkpoint";
+      const std::string now = fs::exists(checkpoint) ? read_text(checkpoint) : "";
+      if (first.empty()) first = now;
+      if (!now.empty() && now != first) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    const pid_t rank = rank_process(checkpoint, victim);
+    ASSERT_GT(rank, 0) << "no process of rank " << victim;
+    ASSERT_EQ(kill(rank, SIGKILL), 0);
+    const Outcome r = wait(job);
+    EXPECT_NE(r.status, 0) << "the run must stop with an error";
+    EXPECT_NE(r.status, 124) << "the run hung after the kill";
+    EXPECT_FALSE(r.err.empty());
+    EXPECT_FALSE(fs::exists(killed)) << "a killed run wrote a result";
+    ASSERT_TRUE(json::accept(read_text(checkpoint))) << "a torn checkpoint";
+    ASSERT_EQ(run({"solve", system, "--threads", "2", "--resume", checkpoint, "--json",
+                   path("resumed.json")})
+                  .status,
+              0);
+    expect_same_solutions(read_json("full.json"), read_json("resumed.json"));
+  }
 }
 
 TEST_F(Scale, BadCheckpointsAreRefusedNamingTheFile) {

@@ -16,10 +16,18 @@ namespace allgrasp {
 HandConfiguration configuration_from_json(const nlohmann::json& joints, const nlohmann::json& pose,
                                           const Grasp& grasp, const Units& units);
 
-// The units of a JSON document's "units" object (metres and radians where absent).
-Units units_from_json(const nlohmann::json& document);
+// The units of a JSON document's "units" object ({length: m|mm, angle: rad|deg}), a field
+// or the whole object taken from `defaults` where absent. Errors name `where` and the field.
+Units units_from_json(const nlohmann::json& document, const std::string& where,
+                      const Units& defaults = {});
 
-// A file with "joints", "object_pose" and optional "units" (a planted configuration).
+// An object pose T_ho from its JSON rows: 4 rows of 4 finite numbers, the rotation orthonormal
+// and right-handed to 1e-6, the last row 0 0 0 1; the translation times `metres`. Errors name
+// `where` and the field (object_pose[r][k]).
+Eigen::Matrix4d pose_from_json(const nlohmann::json& pose, double metres, const std::string& where);
+
+// A file with "joints", "object_pose" and optional "units" (a planted configuration); an
+// InputError naming the file when it is not such a file.
 HandConfiguration read_configuration_file(const std::string& path, const Grasp& grasp);
 
 }  // namespace allgrasp

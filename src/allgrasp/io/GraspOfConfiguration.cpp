@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "allgrasp/hand/PlantedGrasp.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/system/InputError.hpp"
 
 namespace allgrasp {
@@ -14,15 +15,7 @@ std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string
     throw InputError(file + ": " + field, what);
   };
   if (!c.is_object()) throw InputError(file, "expected a JSON object");
-  Units units = hand.units;
-  if (c.contains("units")) {
-    const auto& u = c["units"];
-    if (!u.is_object()) fail("units", "expected {length, angle}");
-    units.length = u.value("length", units.length);
-    units.angle = u.value("angle", units.angle);
-    if (units.length != "m" && units.length != "mm") fail("units.length", "expected m or mm");
-    if (units.angle != "rad" && units.angle != "deg") fail("units.angle", "expected rad or deg");
-  }
+  const Units units = units_from_json(c, file, hand.units);
   const double metres = units.metres_per_length(), radians = units.radians_per_angle();
   if (!c.contains("joint_positions") || !c["joint_positions"].is_object())
     fail("joint_positions", "missing: expected {joint name: angle}");
@@ -33,23 +26,9 @@ std::string grasp_of_configuration_yaml(const HandModel& hand, const std::string
     if (!value.is_number() || !std::isfinite(value.get<double>()))
       fail("joint_positions." + name, "expected a finite number");
   }
-  if (!c.contains("object_pose") || !c["object_pose"].is_array() || c["object_pose"].size() != 4)
-    fail("object_pose", "expected a 4x4 matrix (rows)");
-  Eigen::Matrix4d pose;
-  for (int r = 0; r < 4; ++r) {
-    const auto& row = c["object_pose"][r];
-    if (!row.is_array() || row.size() != 4)
-      fail("object_pose[" + std::to_string(r) + "]", "expected a row of 4 numbers");
-    for (int k = 0; k < 4; ++k) {
-      if (!row[k].is_number()) fail("object_pose[" + std::to_string(r) + "]", "expected numbers");
-      pose(r, k) = row[k].get<double>() * (k == 3 && r < 3 ? metres : 1.0);
-    }
-  }
+  if (!c.contains("object_pose")) fail("object_pose", "missing: expected a 4x4 matrix (rows)");
+  const Eigen::Matrix4d pose = pose_from_json(c["object_pose"], metres, file);
   const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
-  if (!((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <
-        1e-9) ||
-      rotation.determinant() < 0)
-    fail("object_pose", "the rotation part is not a rotation");
   const Eigen::Vector3d origin = pose.topRightCorner<3, 1>();
 
   std::string text =

@@ -95,8 +95,7 @@ Targets targets_from_file(const std::string& path, const HandModel& hand, const 
   const nlohmann::json document = read_json(path, where);
   if (!document.is_object()) throw InputError(where, "must be a JSON object");
   // The file's own units, else the grasp's.
-  const double radians = document.contains("units") ? units_from_json(document).radians_per_angle()
-                                                    : grasp.units.radians_per_angle();
+  const double radians = units_from_json(document, where, grasp.units).radians_per_angle();
   Targets targets;
   auto add = [&](const std::string& name, const nlohmann::json& value, const std::string& field) {
     if (!value.is_number()) throw InputError(where, field + ": must be a number");
@@ -167,29 +166,10 @@ GraspObjective object_from_file(const std::string& path, const Grasp& grasp,
   const nlohmann::json document = read_json(path, where);
   if (!document.is_object() || !document.contains("object_pose"))
     throw InputError(where, "needs 'object_pose' (a 4x4 matrix, rows)");
-  const Units units = document.contains("units") ? units_from_json(document) : grasp.units;
-  const auto& pose = document["object_pose"];
-  Eigen::Matrix4d m;
-  if (!pose.is_array() || pose.size() != 4)
-    throw InputError(where, "object_pose: must be 4 rows of 4 numbers");
-  for (std::size_t r = 0; r < 4; ++r) {
-    if (!pose[r].is_array() || pose[r].size() != 4)
-      throw InputError(where, "object_pose[" + std::to_string(r) + "]: must be 4 numbers");
-    for (std::size_t k = 0; k < 4; ++k) {
-      if (!pose[r][k].is_number() || !std::isfinite(pose[r][k].get<double>()))
-        throw InputError(where, "object_pose[" + std::to_string(r) + "][" + std::to_string(k) +
-                                    "]: must be a finite number");
-      m(static_cast<long>(r), static_cast<long>(k)) = pose[r][k].get<double>();
-    }
-  }
+  const Units units = units_from_json(document, where, grasp.units);
+  const Eigen::Matrix4d m =
+      pose_from_json(document["object_pose"], units.metres_per_length(), where);
   const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
-  if ((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() >
-          1e-6 ||
-      rotation.determinant() < 0)
-    throw InputError(where,
-                     "object_pose: its rotation is not orthonormal and right-handed (to 1e-6)");
-  if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-12)
-    throw InputError(where, "object_pose: its last row must be 0 0 0 1");
   double radius = contact_radius(grasp);
   if (document.contains("radius")) {
     const auto& r = document["radius"];
@@ -197,7 +177,7 @@ GraspObjective object_from_file(const std::string& path, const Grasp& grasp,
       throw InputError(where, "radius: must be a number >= 0");
     radius = r.get<double>() * units.metres_per_length();
   }
-  const Eigen::Vector3d point = m.topRightCorner<3, 1>() * units.metres_per_length();
+  const Eigen::Vector3d point = m.topRightCorner<3, 1>();
   return GraspObjective::object_pose(formulation, rotation, point, radius,
                                      grasp.units.metres_per_length());
 }
