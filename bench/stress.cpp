@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "allgrasp/solver/BranchAndPrune.hpp"
+#include "allgrasp/solver/GuardedSimplex.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
 #include "allgrasp/system/NormalForm.hpp"
 #include "allgrasp/system/PolynomialSystem.hpp"
@@ -187,7 +188,10 @@ void check_system(const PlantedSystem& p, const SolverOptions& options, Counts& 
                   bool verbose) {
   const std::size_t n = p.point.size();
   const LiftedSystem lifted = lift(to_normal_form(p.system));
+  const auto begin = std::chrono::steady_clock::now();
   const SolveResult result = solve(lifted, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   ++counts.systems;
   counts.variables += static_cast<long>(n);
   counts.largest = std::max(counts.largest, static_cast<int>(n));
@@ -271,9 +275,10 @@ void check_system(const PlantedSystem& p, const SolverOptions& options, Counts& 
     boxes.push_back(&s.box);
   }
   if (verbose)
-    std::printf("system %ld: %zu variables, degree %d, %s, %zu boxes (%zu roots certified)\n",
-                index, n, p.degree, complete ? "complete" : "stopped", result.solutions.size(),
-                roots.size());
+    std::printf(
+        "system %ld: %zu variables, degree %d, %s, %zu boxes (%zu roots certified), %.3f s\n",
+        index, n, p.degree, complete ? "complete" : "stopped", result.solutions.size(),
+        roots.size(), seconds);
 }
 
 }  // namespace
@@ -348,6 +353,9 @@ int main(int argc, char** argv) {
         "certified %ld, certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
         g.tried, g.complete, g.stopped, g.lost, g.certified, g.certified_not_grasp, g.duplicates,
         g.seconds);
+  // CLP aborts that GuardedSimplex turned into LPs that gave nothing (each also printed by
+  // CLP's failed assertion on stderr).
+  std::printf("LP solver aborts contained: %ld\n", contained_simplex_aborts());
   const bool failed = counts.lost || counts.certified_without_root || counts.duplicate_roots ||
                       g.lost || g.certified_not_grasp || g.duplicates;
   return failed ? 1 : 0;

@@ -64,6 +64,23 @@ for system in bench/systems/kin1-6r.mbx bench/systems/cyclohexane.mbx \
     --checkpoint "$work/$name-stopped.checkpoint" --checkpoint-interval 0.01 \
     --json "$work/$name-resumed.json" 2>>"$work/solve.log"
 done
+# The MPI coordinator beside each rank's workers (thread: the threads' hand-offs; address: its
+# buffers): three ranks of two workers, checkpoints every 10 ms, then one resumed from a stopped
+# MPI search's checkpoint. OpenMPI refuses to run as root (CI) unless told.
+# OpenMPI does not free all it allocates by MPI_Finalize: leak checks are off for these runs.
+if command -v mpirun >/dev/null; then (
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  export ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}"
+  mpi=(mpirun -np 3 --oversubscribe)
+  "${mpi[@]}" "$program" solve bench/systems/kin1-6r.mbx --threads 2 --checkpoint \
+    "$work/mpi.checkpoint" --checkpoint-interval 0.01 --json "$work/mpi.json" 2>>"$work/solve.log"
+  "${mpi[@]}" "$program" solve bench/systems/cyclohexane.mbx --threads 2 --max-boxes 8 \
+    --checkpoint "$work/mpi-stopped.checkpoint" --json /dev/null 2>>"$work/solve.log"
+  "${mpi[@]}" "$program" solve bench/systems/cyclohexane.mbx --threads 2 --resume \
+    "$work/mpi-stopped.checkpoint" --json "$work/mpi-resumed.json" 2>>"$work/solve.log"
+) else
+  echo "sanitize $kind: no mpirun, the MPI runs are skipped" >&2
+fi
 if [ -n "${SANITIZE_TESTS:-}" ]; then
   (cd "$dir" && ctest -j "$jobs" -R "$SANITIZE_TESTS" --output-on-failure)
 fi

@@ -316,7 +316,8 @@ TEST_F(Scale, MpiCheckpointResumesInOneProcess) {
 // The process of MPI rank `rank` whose command line holds `marker` (mpirun gives each rank
 // its number in the environment), or -1.
 pid_t rank_process(const std::string& marker, int rank) {
-  const std::string nul(1, '\0'), wanted = nul + "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + nul;
+  const std::string nul(1, '\0'),
+      wanted = nul + "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + nul;
   std::error_code error;
   for (fs::directory_iterator it("/proc", error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
@@ -338,9 +339,9 @@ TEST_F(Scale, MpiRankKilledStopsTheRunAndTheCheckpointResumes) {
     SCOPED_TRACE("rank " + std::to_string(victim) + " killed");
     const std::string checkpoint = path("rank" + std::to_string(victim) + ".checkpoint");
     const std::string killed = path("killed" + std::to_string(victim) + ".json");
-    const pid_t job = start(mpi_command(3, {"solve", system, "--threads", "1", "--checkpoint",
-                                            checkpoint, "--checkpoint-interval", "0.05",
-                                            "--json", killed}));
+    const pid_t job =
+        start(mpi_command(3, {"solve", system, "--threads", "1", "--checkpoint", checkpoint,
+                              "--checkpoint-interval", "0.05", "--json", killed}));
     // Kill once a checkpoint written after the work began is there (its content is no longer
     // that of the first, written before any box was searched).
     std::string first;

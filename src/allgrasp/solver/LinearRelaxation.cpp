@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "allgrasp/solver/GuardedSimplex.hpp"
 #include "allgrasp/solver/SafeBound.hpp"
 #include "allgrasp/system/AngleArc.hpp"
 
@@ -75,12 +76,7 @@ void add_product_cuts(const ProductDefinition& p, const Box& box, std::vector<Li
 }  // namespace
 
 LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& system, Options options)
-    : system_(system), options_(options), lp_(std::make_unique<ClpSimplex>()) {
-  lp_->setLogLevel(0);
-  // No scaling: the relaxation's rows are already of comparable size (cuts over a box), and
-  // CLP's scaled optimum gives duals whose safe bound (SafeBound) is markedly looser
-  // (docs/benchmarks.md, "CLP without scaling").
-  lp_->scaling(0);
+    : system_(system), options_(options) {
   if (!options_.objectives.empty() && options_.objectives.size() != system.original_count)
     throw std::invalid_argument(
         "LinearRelaxationContractor: objectives must have one entry per "
@@ -93,10 +89,31 @@ LinearRelaxationContractor::LinearRelaxationContractor(const LiftedSystem& syste
   if (options_.square_tangents < 2)
     throw std::invalid_argument(
         "LinearRelaxationContractor: square_tangents must be 2 or more (the bounds' tangents)");
+  lp_ = new_lp();
+}
+
+std::unique_ptr<ClpSimplex> LinearRelaxationContractor::new_lp() const {
+  auto lp = std::make_unique<ClpSimplex>();
+  lp->setLogLevel(0);
+  // No scaling: the relaxation's rows are already of comparable size (cuts over a box), and
+  // CLP's scaled optimum gives duals whose safe bound (SafeBound) is markedly looser
+  // (docs/benchmarks.md, "CLP without scaling").
+  lp->scaling(0);
   if (options_.dantzig_pricing) {
     ClpDualRowDantzig dantzig;  // CLP keeps a copy
-    lp_->setDualRowPivotAlgorithm(dantzig);
+    lp->setDualRowPivotAlgorithm(dantzig);
   }
+  return lp;
+}
+
+void LinearRelaxationContractor::replace_lost_lp() {
+  ++statistics_.bounds_dropped;
+  (void)lp_.release();  // its destructor would walk CLP's half-updated work areas
+  lp_ = new_lp();
+  basis_.clear();
+  basis_rows_ = -1;
+  objective_basis_.clear();
+  box_basis_.clear();
 }
 
 LinearRelaxationContractor::~LinearRelaxationContractor() = default;
@@ -217,8 +234,11 @@ double LinearRelaxationContractor::minimum(const Box& box, const std::vector<dou
   const int n = static_cast<int>(box.size()), m = static_cast<int>(rows.size());
   for (int j = 0; j < n && j < static_cast<int>(objective.size()); ++j)
     lp_->setObjectiveCoefficient(j, objective[static_cast<std::size_t>(j)]);
-  lp_->dual(0, 1);
   ++statistics_.lp_solved;
+  if (!guarded_dual(*lp_, 0, 1)) {
+    replace_lost_lp();
+    return -kInfinity;
+  }
   statistics_.pivots += lp_->numberIterations();
   // Its basis belongs to another objective: the next contract() starts afresh.
   basis_rows_ = -1;
@@ -323,7 +343,11 @@ void LinearRelaxationContractor::contract(Box& box) {
         restored = true;
       }
     }
-    lp_->dual(0, same_matrix && !restored ? 3 : 1);
+    ++statistics_.lp_solved;
+    if (!guarded_dual(*lp_, 0, same_matrix && !restored ? 3 : 1)) {
+      replace_lost_lp();
+      return;  // what the earlier LPs proved stays, the rest is left to the next pass
+    }
     same_matrix = true;
     statistics_.pivots += lp_->numberIterations();
     if (options_.objective_bases && lp_->isProvenOptimal() && lp_->statusExists()) {
@@ -331,7 +355,6 @@ void LinearRelaxationContractor::contract(Box& box) {
       objective_basis_[slot].assign(status, status + n + m);
       box_basis_[slot] = 1;
     }
-    ++statistics_.lp_solved;
     if (lp_->isProvenPrimalInfeasible()) {
       bool certified = certify_infeasible(rows, box);
       if (!certified && options_.rigorous) {
@@ -340,8 +363,11 @@ void LinearRelaxationContractor::contract(Box& box) {
         // dual feasible, so the dual simplex proves infeasibility itself and leaves a proper
         // Farkas ray: one more LP, only on the boxes that may be empty.
         lp_->setObjectiveCoefficient(previous, 0.0);
-        lp_->dual(0, 3);
         ++statistics_.lp_solved;
+        if (!guarded_dual(*lp_, 0, 3)) {
+          replace_lost_lp();
+          return;
+        }
         statistics_.pivots += lp_->numberIterations();
         certified = lp_->isProvenPrimalInfeasible() && certify_infeasible(rows, box);
       }

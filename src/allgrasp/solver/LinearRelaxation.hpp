@@ -110,6 +110,11 @@ class LinearRelaxationContractor : public Contractor {
  private:
   // The relaxation's LP over the box, with a zero objective.
   void load_relaxation(const Box& box, const std::vector<LinearRow>& rows);
+  // A new ClpSimplex with the contractor's settings.
+  std::unique_ptr<ClpSimplex> new_lp() const;
+  // CLP aborted inside the LP (GuardedSimplex.hpp): the LP gave nothing, and the ClpSimplex,
+  // in whatever state CLP left it, is left (leaked, never destroyed) for a new one.
+  void replace_lost_lp();
   // Does the LP's infeasibility ray check out as a Farkas certificate over the box?
   bool certify_infeasible(const std::vector<LinearRow>& rows, const Box& box) const;
 
