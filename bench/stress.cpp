@@ -3,13 +3,14 @@
 // design.md section 3: every planted solution lies in a returned box (or an open box when the
 // search stopped), every certified box holds a root (floating-point Newton from its midpoint
 // converges inside it), no root is certified twice. Then random planted grasps
-// (stress_grasps.cpp). Prints the counts; exit status 1 when anything was lost or wrong.
+// of the paper's fingers and of general fingers (stress_grasps.cpp). Prints the counts; exit
+// status 1 when anything was lost or wrong.
 //
-//   stress [--systems N] [--grasps M] [--seed S] [--max-variables V] [--time-limit T]
-//          [--long] [--verbose]
+//   stress [--systems N] [--grasps M] [--general-grasps G] [--seed S] [--max-variables V]
+//          [--time-limit T] [--long] [--verbose]
 //
-// --long: 10 000 systems of 2 to 12 variables and 1 000 grasps (hours); the default is the
-// CI-sized run of `make test` (seconds).
+// --long: 10 000 systems of 2 to 12 variables, 1 000 grasps of each kind (hours); the default
+// is the CI-sized run of `make test` (seconds).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -284,7 +285,7 @@ void check_system(const PlantedSystem& p, const SolverOptions& options, Counts& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  long systems = 40, grasps = 1;
+  long systems = 40, grasps = 1, general_grasps = 1;
   unsigned long seed = 28;
   int max_variables = 6;
   double time_limit = 20;
@@ -302,6 +303,8 @@ int main(int argc, char** argv) {
       systems = std::atol(value());
     else if (a == "--grasps")
       grasps = std::atol(value());
+    else if (a == "--general-grasps")
+      general_grasps = std::atol(value());
     else if (a == "--seed")
       seed = std::strtoul(value(), nullptr, 10);
     else if (a == "--max-variables")
@@ -313,11 +316,12 @@ int main(int argc, char** argv) {
     else if (a == "--long") {
       systems = 10000;
       grasps = 1000;
+      general_grasps = 1000;
       max_variables = 12;
     } else {
       std::fprintf(stderr,
-                   "usage: stress [--systems N] [--grasps M] [--seed S] [--max-variables V] "
-                   "[--time-limit T] [--long] [--verbose]\n");
+                   "usage: stress [--systems N] [--grasps M] [--general-grasps G] [--seed S] "
+                   "[--max-variables V] [--time-limit T] [--long] [--verbose]\n");
       return 2;
     }
   }
@@ -353,10 +357,19 @@ int main(int argc, char** argv) {
         "certified %ld, certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
         g.tried, g.complete, g.stopped, g.lost, g.certified, g.certified_not_grasp, g.duplicates,
         g.seconds);
+  const GraspStressCounts h = stress_general_grasps(general_grasps, seed, verbose);
+  if (general_grasps > 0)
+    std::printf(
+        "planted grasps of general fingers: %ld tried (%ld more not isolated by their couplings, "
+        "skipped), %ld complete, %ld stopped; planted configurations lost: %ld; certified %ld, "
+        "certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
+        h.tried, h.not_isolated, h.complete, h.stopped, h.lost, h.certified, h.certified_not_grasp,
+        h.duplicates, h.seconds);
   // CLP aborts that GuardedSimplex turned into LPs that gave nothing (each also printed by
   // CLP's failed assertion on stderr).
   std::printf("LP solver aborts contained: %ld\n", contained_simplex_aborts());
   const bool failed = counts.lost || counts.certified_without_root || counts.duplicate_roots ||
-                      g.lost || g.certified_not_grasp || g.duplicates;
+                      g.lost || g.certified_not_grasp || g.duplicates || h.lost ||
+                      h.certified_not_grasp || h.duplicates;
   return failed ? 1 : 0;
 }

@@ -26,12 +26,62 @@ double joint_distance(const HandConfiguration& a, const HandConfiguration& b) {
   return worst;
 }
 
+// The checks of one planted grasp's search: the planted configuration among the solutions of a
+// complete search; every certified one a grasp (contacts within 1e-9 m and 1e-9 rad: the
+// Newton check of a grasp), none found twice. A stopped search must hold the plant's point of
+// the formulation's variables in a solution or an open box.
+void judge(const SolveResult& result, const GraspFormulation& f, const PlantedGrasp& p, long trial,
+           bool verbose, GraspStressCounts& counts) {
+  const std::vector<double> x = configuration_point(f, p.hand, p.configuration);
+  auto holds = [&](const Box& box) {
+    if (box.is_empty() || box.size() < x.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double slack = 1e-9 * (1 + std::fabs(x[i]));
+      if (x[i] < box[i].lo() - slack || x[i] > box[i].hi() + slack) return false;
+    }
+    return true;
+  };
+  ++counts.tried;
+  const bool complete = result.status == SolveStatus::kComplete;
+  (complete ? counts.complete : counts.stopped) += 1;
+  bool found = false;
+  std::vector<HandConfiguration> certified;
+  for (const auto& s : result.solutions) {
+    const HandConfiguration c = decode_configuration(f, s.box);
+    if (joint_distance(c, p.configuration) < 1e-6) found = true;
+    if (!s.certified) continue;
+    ++counts.certified;
+    const GraspResidual r = grasp_residual(p.hand, p.grasp, c);
+    if (!(r.distance < 1e-9 && r.normal_angle < 1e-9)) {
+      ++counts.certified_not_grasp;
+      std::printf("grasp %ld: CERTIFIED BUT NOT A GRASP (%.3g m, %.3g rad)\n", trial, r.distance,
+                  r.normal_angle);
+    }
+    for (const auto& other : certified)
+      if (joint_distance(other, c) < 1e-9) {
+        ++counts.duplicates;
+        std::printf("grasp %ld: CONFIGURATION CERTIFIED TWICE\n", trial);
+      }
+    certified.push_back(c);
+  }
+  if (!complete) {
+    found = false;
+    for (const auto& s : result.solutions) found = found || holds(s.box);
+    for (const auto& b : result.open_boxes) found = found || holds(b);
+  }
+  if (!found) {
+    ++counts.lost;
+    std::printf("grasp %ld: PLANTED CONFIGURATION LOST\n", trial);
+  }
+  if (verbose)
+    std::printf("grasp %ld: %s, %zu solutions (%zu certified)\n", trial,
+                complete ? "complete" : "stopped", result.solutions.size(), certified.size());
+}
+
 }  // namespace
 
 // Two-finger grasps with the flexions coupled (isolated configurations, seconds each), as in
-// tests/hand/grasp_solve_test.cpp, on a new jittered hand each time. The planted configuration
-// must be among the solutions; every certified one must be a grasp (contacts within 1e-9 m and
-// 1e-9 rad: the Newton check of a grasp) and none found twice.
+// tests/hand/grasp_solve_test.cpp, on a new jittered hand each time.
 GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose) {
   GraspStressCounts counts;
   const auto start = std::chrono::steady_clock::now();
@@ -53,39 +103,51 @@ GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose) {
     SolverOptions options;
     options.search.time_limit = 120;
     options = grasp_search_options(hand, p.grasp, f, options);
-    const SolveResult result = solve(lifted, options);
-    ++counts.tried;
-    const bool complete = result.status == SolveStatus::kComplete;
-    (complete ? counts.complete : counts.stopped) += 1;
-    bool found = false;
-    std::vector<HandConfiguration> certified;
-    for (const auto& s : result.solutions) {
-      const HandConfiguration c = decode_configuration(f, s.box);
-      if (joint_distance(c, p.configuration) < 1e-6) found = true;
-      if (!s.certified) continue;
-      ++counts.certified;
-      const GraspResidual r = grasp_residual(hand, p.grasp, c);
-      if (!(r.distance < 1e-9 && r.normal_angle < 1e-9)) {
-        ++counts.certified_not_grasp;
-        std::printf("grasp %ld: CERTIFIED BUT NOT A GRASP (%.3g m, %.3g rad)\n", trial, r.distance,
-                    r.normal_angle);
+    judge(solve(lifted, options), f, p, trial, verbose, counts);
+  }
+  counts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return counts;
+}
+
+GraspStressCounts stress_general_grasps(long count, unsigned long seed, bool verbose) {
+  GraspStressCounts counts;
+  const auto start = std::chrono::steady_clock::now();
+  std::mt19937_64 rng(seed ^ 0x67656e6572616cull);
+  for (long trial = 0; trial < count; ++trial) {
+    const int fingers = 2 + static_cast<int>(trial % 2);
+    HandModel hand = random_general_hand(rng, fingers, static_cast<int>(trial % 6));
+    // Joint q + 1 follows joint q (the same limits, so that the plant stays inside them), finger
+    // by finger, until the joints less the grasp's 5 equations per finger leave no freedom
+    // beyond the pose's 6.
+    int free = 6 - 5 * fingers;
+    for (const FingerModel& m : hand.fingers) free += m.joint_count();
+    std::vector<Coupling> couplings;
+    for (FingerModel& m : hand.fingers)
+      for (int q = 0; q + 1 < m.joint_count() && free > 0; ++q, --free) {
+        Coupling c;
+        c.first = m.joints[static_cast<std::size_t>(q)].name;
+        c.second = m.joints[static_cast<std::size_t>(q) + 1].name;
+        m.joints[static_cast<std::size_t>(q) + 1].limits =
+            m.joints[static_cast<std::size_t>(q)].limits;
+        couplings.push_back(c);
       }
-      for (const auto& other : certified)
-        if (joint_distance(other, c) < 1e-9) {
-          ++counts.duplicates;
-          std::printf("grasp %ld: CONFIGURATION CERTIFIED TWICE\n", trial);
-        }
-      certified.push_back(c);
+    const PlantedGrasp p = plant_grasp(hand, rng, fingers, couplings);
+    GraspFormulation f = formulate_grasp(hand, p.grasp);
+    if (f.expected_dimension != 0) {
+      ++counts.not_isolated;
+      continue;
     }
-    // A stopped search keeps the planted configuration in an open box, which this check does
-    // not decode: stopped grasps are counted, not judged.
-    if (complete && !found) {
-      ++counts.lost;
-      std::printf("grasp %ld: PLANTED CONFIGURATION LOST\n", trial);
+    const std::vector<double> x = configuration_point(f, hand, p.configuration);
+    std::uniform_real_distribution<double> where(0.0, 1.0);
+    for (std::size_t i = 0; i < 9; ++i) {  // the pose: o1, o2 (unit vectors) and o0
+      auto& variable = f.system.variables()[i];
+      const double lo = x[i] - 0.02 * where(rng);
+      variable.domain = intersect(variable.domain, Interval(lo, lo + 0.02));
     }
-    if (verbose)
-      std::printf("grasp %ld: %s, %zu solutions (%zu certified)\n", trial,
-                  complete ? "complete" : "stopped", result.solutions.size(), certified.size());
+    SolverOptions options;
+    options.search.time_limit = 20;  // a stopped search is judged on its open boxes
+    options = grasp_search_options(hand, p.grasp, f, options);
+    judge(solve(lift(to_normal_form(f.system)), options), f, p, trial, verbose, counts);
   }
   counts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return counts;

@@ -1,6 +1,6 @@
-// The planted-grasp part of bench/stress: random jittered hands (random_ma1_like_hand), a
-// planted configuration (plant_grasp), the complete grasp search, and its checks. Apart from
-// stress.cpp so that a change of the hand model touches only this file.
+// The planted-grasp part of bench/stress: random hands, a planted configuration (plant_grasp),
+// the grasp search, and its checks. Apart from stress.cpp so that a change of the hand model
+// touches only this file.
 #pragma once
 
 namespace allgrasp {
@@ -8,9 +8,18 @@ namespace allgrasp {
 struct GraspStressCounts {
   long tried = 0, complete = 0, stopped = 0, lost = 0;
   long certified = 0, certified_not_grasp = 0, duplicates = 0;
+  long not_isolated = 0;  // general hands whose couplings left a set of positive dimension
   double seconds = 0;
 };
 
+// Two-finger grasps of the paper's fingers on jittered MA-I-like hands (random_ma1_like_hand),
+// the flexions coupled, searched whole.
 GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose);
+
+// Two- and three-finger grasps of general fingers (random_general_hand, every structure of
+// general_finger_structures), coupled until isolated, searched over the object poses within a
+// box of 0.02 (in the formulation's pose variables) placed at random around the plant: a whole
+// search of these hands takes minutes to hours (docs/reliability.md).
+GraspStressCounts stress_general_grasps(long count, unsigned long seed, bool verbose);
 
 }  // namespace allgrasp

@@ -68,10 +68,14 @@ done
 # buffers): three ranks of two workers, checkpoints every 10 ms, then one resumed from a stopped
 # MPI search's checkpoint. OpenMPI refuses to run as root (CI) unless told.
 # OpenMPI does not free all it allocates by MPI_Finalize: leak checks are off for these runs.
+# The ranks talk through shared memory (btl self,vader, no single-copy kernel calls, which
+# containers may forbid): OpenMPI's TCP transport takes its own two locks in both orders
+# (mca_btl_tcp_add_procs, mca_btl_tcp_proc_remove), a lock-order report of ThreadSanitizer's
+# inside OpenMPI, not in allgrasp.
 if command -v mpirun >/dev/null; then (
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   export ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}"
-  mpi=(mpirun -np 3 --oversubscribe)
+  mpi=(mpirun -np 3 --oversubscribe --mca btl self,vader --mca btl_vader_single_copy_mechanism none)
   "${mpi[@]}" "$program" solve bench/systems/kin1-6r.mbx --threads 2 --checkpoint \
     "$work/mpi.checkpoint" --checkpoint-interval 0.01 --json "$work/mpi.json" 2>>"$work/solve.log"
   "${mpi[@]}" "$program" solve bench/systems/cyclohexane.mbx --threads 2 --max-boxes 8 \

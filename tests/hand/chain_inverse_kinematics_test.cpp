@@ -24,63 +24,6 @@ using test::holds;
 using test::Rng;
 using test::uniform;
 
-Eigen::Vector3d random_direction(Rng& rng) {
-  Eigen::Vector3d v;
-  do {
-    v = Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-  } while (v.norm() < 0.2 || v.norm() > 1);
-  return v.normalized();
-}
-
-// The structures of real fingers, as runs of parallel joints from the palm: {1, 1, 2} (the
-// Allegro thumb, LEAP fingers), {1, 3} (a paper-like finger whose phalanges leave the
-// abduction axis), {1, 1, 1, 1} (the LEAP thumb), {2, 1}, {1, 1, 1, 2} (the Shadow thumb).
-const std::vector<std::vector<int>> kStructures = {{1, 1, 2}, {1, 3},       {1, 1, 1, 1},
-                                                   {2, 1},    {1, 1, 1, 2}, {1, 2}};
-
-// A finger with random axes and joint points (tens of millimetres apart), random limits (some
-// wider than pi), a random tip frame, contact point and normal. None is the paper's finger.
-FingerModel random_chain(Rng& rng, const std::string& name, const std::vector<int>& runs,
-                         const Eigen::Vector3d& base) {
-  FingerModel f;
-  f.name = name;
-  Eigen::Vector3d point = base;
-  int index = 0;
-  for (int length : runs) {
-    const Eigen::Vector3d axis = random_direction(rng);
-    for (int k = 0; k < length; ++k) {
-      FingerJoint joint;
-      joint.name = name + "_j" + std::to_string(++index);
-      joint.point = point;
-      // Parallel joints of a run may turn either way.
-      joint.axis = k > 0 && uniform(rng, 0, 1) < 0.3 ? -axis : axis;
-      const double width = uniform(rng, 0.4, uniform(rng, 0, 1) < 0.2 ? 4.0 : 2.0);
-      const double lo = uniform(rng, -1.5, 1.5 - width / 2);
-      joint.limits = Interval(lo, lo + width);
-      f.joints.push_back(joint);
-      point += uniform(rng, 0.01, 0.05) * random_direction(rng);
-    }
-  }
-  f.tip_frame = Eigen::Isometry3d::Identity();
-  f.tip_frame.linear() =
-      Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), random_direction(rng)).toRotationMatrix();
-  f.tip_frame.translation() = point;
-  f.tip = uniform(rng, 0.005, 0.02) * random_direction(rng);
-  f.tip_normal = random_direction(rng);
-  return f;
-}
-
-HandModel random_general_hand(Rng& rng, int fingers, int structure) {
-  HandModel hand;
-  hand.name = "random";
-  for (int j = 0; j < fingers; ++j) {
-    const auto& runs = kStructures[static_cast<std::size_t>(structure + j) % kStructures.size()];
-    hand.fingers.push_back(random_chain(rng, "f" + std::to_string(j), runs,
-                                        Eigen::Vector3d(0, 0.03 * j, 0.02 * (j % 2))));
-  }
-  return hand;
-}
-
 struct Problem {
   PlantedGrasp planted;
   GraspFormulation formulation;

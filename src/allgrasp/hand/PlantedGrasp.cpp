@@ -20,6 +20,16 @@ Eigen::Vector3d random_unit(std::mt19937_64& rng) {
   return v.normalized();
 }
 
+// Uniform on the sphere by rejection from the cube (not random_unit: the tests' random hands
+// keep their streams).
+Eigen::Vector3d random_direction(std::mt19937_64& rng) {
+  Eigen::Vector3d v;
+  do {
+    v = Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+  } while (v.norm() < 0.2 || v.norm() > 1);
+  return v.normalized();
+}
+
 std::string number(double x) { return round_trip_text(x); }
 std::string vector_text(const Eigen::Vector3d& v) { return round_trip_text(v); }
 
@@ -92,6 +102,53 @@ Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& con
                               -(rotation.transpose() * tip.normal).normalized()});
   }
   return grasp;
+}
+
+const std::vector<std::vector<int>>& general_finger_structures() {
+  static const std::vector<std::vector<int>> structures = {{1, 1, 2}, {1, 3},       {1, 1, 1, 1},
+                                                           {2, 1},    {1, 1, 1, 2}, {1, 2}};
+  return structures;
+}
+
+FingerModel random_general_finger(std::mt19937_64& rng, const std::string& name,
+                                  const std::vector<int>& runs, const Eigen::Vector3d& base) {
+  FingerModel f;
+  f.name = name;
+  Eigen::Vector3d point = base;
+  int index = 0;
+  for (int length : runs) {
+    const Eigen::Vector3d axis = random_direction(rng);
+    for (int k = 0; k < length; ++k) {
+      FingerJoint joint;
+      joint.name = name + "_j" + std::to_string(++index);
+      joint.point = point;
+      joint.axis = k > 0 && uniform(rng, 0, 1) < 0.3 ? -axis : axis;
+      const double width = uniform(rng, 0.4, uniform(rng, 0, 1) < 0.2 ? 4.0 : 2.0);
+      const double lo = uniform(rng, -1.5, 1.5 - width / 2);
+      joint.limits = Interval(lo, lo + width);
+      f.joints.push_back(joint);
+      point += uniform(rng, 0.01, 0.05) * random_direction(rng);
+    }
+  }
+  f.tip_frame = Eigen::Isometry3d::Identity();
+  f.tip_frame.linear() =
+      Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), random_direction(rng)).toRotationMatrix();
+  f.tip_frame.translation() = point;
+  f.tip = uniform(rng, 0.005, 0.02) * random_direction(rng);
+  f.tip_normal = random_direction(rng);
+  return f;
+}
+
+HandModel random_general_hand(std::mt19937_64& rng, int fingers, int structure) {
+  const auto& structures = general_finger_structures();
+  HandModel hand;
+  hand.name = "random";
+  for (int j = 0; j < fingers; ++j) {
+    const auto& runs = structures[static_cast<std::size_t>(structure + j) % structures.size()];
+    hand.fingers.push_back(random_general_finger(rng, "f" + std::to_string(j), runs,
+                                                 Eigen::Vector3d(0, 0.03 * j, 0.02 * (j % 2))));
+  }
+  return hand;
 }
 
 PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger_count,

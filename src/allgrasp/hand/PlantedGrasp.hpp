@@ -17,6 +17,22 @@ namespace allgrasp {
 // finger ("little", beside the ring finger) when `finger_count` is 5; fewer fingers: the first.
 HandModel random_ma1_like_hand(std::mt19937_64& rng, int finger_count = 4);
 
+// The structures of real fingers, as runs of parallel joints from the palm: {1, 1, 2} (the
+// Allegro thumb, LEAP fingers), {1, 3} (a paper-like finger whose phalanges leave the
+// abduction axis), {1, 1, 1, 1} (the LEAP thumb), {2, 1}, {1, 1, 1, 2} (the Shadow thumb),
+// {1, 2}.
+const std::vector<std::vector<int>>& general_finger_structures();
+
+// A general finger (design.md section 2) of the given runs from `base`: random axes and joint
+// points (tens of millimetres apart), parallel joints of a run turning either way, random
+// limits (some wider than pi), a random tip frame, contact point and normal. Never the paper's.
+FingerModel random_general_finger(std::mt19937_64& rng, const std::string& name,
+                                  const std::vector<int>& runs, const Eigen::Vector3d& base);
+
+// `fingers` general fingers f0, f1, ..., finger j of structure (structure + j) modulo the
+// structures' count, their bases a few centimetres apart.
+HandModel random_general_hand(std::mt19937_64& rng, int fingers, int structure);
+
 struct PlantedGrasp {
   HandModel hand;
   Grasp grasp;
