@@ -48,6 +48,7 @@ TEST(GuardedSimplex, SolvesAnLpAsDualDoes) {
 }
 
 TEST(GuardedSimplex, AnAbortInsideTheSimplexReturnsFalseAndTheProcessGoesOn) {
+  if (!simplex_aborts_are_contained()) GTEST_SKIP() << "a sanitized build keeps aborts fatal";
   const long before = contained_simplex_aborts();
   // Each of two threads loses several LPs at once; the others go on solving.
   auto lose_and_solve = [] {
@@ -70,6 +71,7 @@ TEST(GuardedSimplex, AnAbortInsideTheSimplexReturnsFalseAndTheProcessGoesOn) {
 }
 
 TEST(GuardedSimplexDeathTest, AnAbortOutsideAGuardedCallStillEndsTheProcess) {
+  if (!simplex_aborts_are_contained()) GTEST_SKIP() << "a sanitized build keeps aborts fatal";
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   ClpSimplex lp;
   load_small_lp(lp);

@@ -7,6 +7,14 @@
 #include <atomic>
 #include <mutex>
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ALLGRASP_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ALLGRASP_SANITIZED 1
+#endif
+#endif
+
 namespace allgrasp {
 namespace {
 
@@ -47,7 +55,19 @@ void install_handler() {
 
 }  // namespace
 
+bool simplex_aborts_are_contained() {
+#ifdef ALLGRASP_SANITIZED
+  return false;
+#else
+  return true;
+#endif
+}
+
 bool guarded_dual(ClpSimplex& lp, int values_pass, int start_finish_options) {
+  if (!simplex_aborts_are_contained()) {
+    lp.dual(values_pass, start_finish_options);
+    return true;
+  }
   install_handler();
   sigjmp_buf call;
   sigjmp_buf* const outer = active_call;

@@ -23,4 +23,9 @@ bool guarded_dual(ClpSimplex& lp, int values_pass, int start_finish_options);
 // How many aborts guarded_dual has turned into failed LPs in this process (all threads).
 long contained_simplex_aborts();
 
+// False in builds with AddressSanitizer or ThreadSanitizer: a sanitizer's report ends the
+// program through abort(), which the handler would turn into a failed LP, hiding the report;
+// there guarded_dual is plain lp.dual().
+bool simplex_aborts_are_contained();
+
 }  // namespace allgrasp
