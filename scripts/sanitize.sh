@@ -89,14 +89,15 @@ if [ -n "${SANITIZE_TESTS:-}" ]; then
   (cd "$dir" && ctest -j "$jobs" -R "$SANITIZE_TESTS" --output-on-failure)
 fi
 if [ "$kind" = address ]; then
-  # Every seed, corpus input and past crash once through its harness (a regression is a crash).
+  # Every seed, corpus input and past crash once through its harness (a regression is a crash,
+  # or an input slower than the fuzzers' own limit: fuzz/regressions/minibex holds a timeout).
   for harness in minibex hand_yaml grasp_yaml checkpoint robot_description; do
     inputs=()
     for folder in "fuzz/seeds/$harness" "fuzz/corpus/$harness" "fuzz/regressions/$harness"; do
       [ -d "$folder" ] && inputs+=("$folder")
     done
     [ ${#inputs[@]} -eq 0 ] && continue
-    "$dir/fuzz/${harness}_fuzzer" -runs=0 -rss_limit_mb=4096 "${inputs[@]}" \
+    "$dir/fuzz/${harness}_fuzzer" -runs=0 -timeout=20 -rss_limit_mb=4096 "${inputs[@]}" \
       >"$work/fuzz-$harness.log" 2>&1 || { tail -n 40 "$work/fuzz-$harness.log"; exit 1; }
   done
 fi

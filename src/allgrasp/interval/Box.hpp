@@ -20,6 +20,7 @@ class Box {
   Interval& operator[](std::size_t i) { return intervals_[i]; }
   const Interval& operator[](std::size_t i) const { return intervals_[i]; }
   const std::vector<Interval>& intervals() const { return intervals_; }
+  void push_back(Interval value) { intervals_.push_back(value); }
   auto begin() const { return intervals_.begin(); }
   auto end() const { return intervals_.end(); }
 

@@ -14,7 +14,10 @@ class Reducer {
  public:
   Reducer(PolynomialSystem& system, std::vector<AuxiliaryDefinition>& auxiliaries,
           std::size_t max_auxiliaries)
-      : system_(system), auxiliaries_(auxiliaries), max_(max_auxiliaries) {}
+      : system_(system),
+        auxiliaries_(auxiliaries),
+        max_(max_auxiliaries),
+        domain_(system.domain()) {}
 
   // A monomial of degree <= 2 over system variables equal to `m` on solutions.
   Monomial reduce(const Monomial& m) {
@@ -26,12 +29,17 @@ class Reducer {
  private:
   // Interleaves the factors (x, x, x, y -> {x, x}, {x, y}) so that repeated halves such as
   // x^4 = (x^2)^2 and x^2 y^2 = (x y)^2 share one auxiliary variable.
+  // Counted per factor, not per unit of degree: a fuzzed term of degree thousands made the
+  // flattened interleaving the normal form's main cost.
   static std::pair<Monomial, Monomial> split(const Monomial& m) {
-    std::vector<int> flat;
-    for (const auto& [v, e] : m.factors())
-      for (int i = 0; i < e; ++i) flat.push_back(v);
     std::vector<Monomial::Factor> a, b;
-    for (std::size_t i = 0; i < flat.size(); ++i) (i % 2 == 0 ? a : b).emplace_back(flat[i], 1);
+    int position = 0;  // of the factor's first unit in the flattened sequence
+    for (const auto& [v, e] : m.factors()) {
+      const int to_a = (e + (position % 2 == 0 ? 1 : 0)) / 2;  // even positions among e
+      if (to_a > 0) a.emplace_back(v, to_a);
+      if (e - to_a > 0) b.emplace_back(v, e - to_a);
+      position += e;
+    }
     return {Monomial(a), Monomial(b)};
   }
 
@@ -48,8 +56,9 @@ class Reducer {
                                " auxiliary variables for terms of high degree");
     const Monomial reduced = reduce(m);
     std::string name = "_aux" + std::to_string(auxiliaries_.size());
-    const int index =
-        system_.add_variable({name, reduced.evaluate(system_.domain()), VariableRole::kAuxiliary});
+    const Interval range = reduced.evaluate(domain_);
+    const int index = system_.add_variable({name, range, VariableRole::kAuxiliary});
+    domain_.push_back(range);
     // aux - reduced = 0
     Polynomial definition = Polynomial::variable(index);
     definition.add_term(Interval(-1.0), reduced);
@@ -63,6 +72,9 @@ class Reducer {
   std::vector<AuxiliaryDefinition>& auxiliaries_;
   std::size_t max_;
   std::map<Monomial, int> cache_;
+  // The system's domain kept up to date here: rebuilding it for each auxiliary made the normal
+  // form quadratic in their number (fuzz/regressions/minibex/minibex-timeout-normal-form).
+  Box domain_;
 };
 
 }  // namespace
