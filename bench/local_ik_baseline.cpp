@@ -82,7 +82,8 @@ CompleteRun run_allgrasp(const std::string& binary, const Case& c, double time_l
   const Units units = units_from_json(json, out.string());
   std::vector<HandConfiguration> all;
   for (const auto& s : json["solutions"])
-    all.push_back(configuration_from_json(s["joints"], s["object_pose"], c.grasp, units));
+    all.push_back(
+        configuration_from_json(s["joints"], s["object_pose"], c.grasp, units, out.string()));
   // allgrasp decodes angles by atan2, in (-pi, pi]; a joint whose range reaches past pi (the
   // MA-I thumb's) is compared in its limits' turn, as the local results are.
   for (HandConfiguration& configuration : all)

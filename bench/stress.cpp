@@ -140,13 +140,6 @@ PlantedSystem planted_system(Rng& rng, int max_variables) {
   return p;
 }
 
-bool head_contains(const Box& box, const std::vector<double>& point) {
-  if (box.is_empty() || box.size() < point.size()) return false;
-  for (std::size_t i = 0; i < point.size(); ++i)
-    if (!box[i].contains(point[i])) return false;
-  return true;
-}
-
 // Newton's method in floating point on the midpoint system (the coefficients' midpoints),
 // from `start`, for a fixed number of steps: the last iterate once its last steps are all
 // within `settled` (per variable; near a singular root rounding keeps the steps from reaching
@@ -204,12 +197,12 @@ void check_system(const PlantedSystem& p, const SolverOptions& options, Counts& 
   counts.solution_boxes += static_cast<long>(result.solutions.size());
   bool covered = false;
   for (const auto& s : result.solutions)
-    if (head_contains(s.box, p.point)) {
+    if (holds_point(s.box, p.point)) {
       covered = true;
       if (s.certified) ++counts.planted_certified;
     }
   if (!complete)
-    for (const auto& b : result.open_boxes) covered = covered || head_contains(b, p.point);
+    for (const auto& b : result.open_boxes) covered = covered || holds_point(b, p.point);
   auto report = [&](const char* what) {
     std::printf("system %ld (seed offset): %s; %zu variables, degree %d%s%s%s\n", index, what, n,
                 p.degree, p.kind.badly_scaled ? ", badly scaled" : "",
@@ -246,14 +239,14 @@ void check_system(const PlantedSystem& p, const SolverOptions& options, Counts& 
       grown[i] = Interval(s.box[i].lo() - tol[i], s.box[i].hi() + tol[i]);
     }
     std::optional<std::vector<double>> root;
-    if (head_contains(s.box, p.point)) {
+    if (holds_point(s.box, p.point)) {
       root = p.point;
     } else {
       bool zero = true;
       for (const auto& c : p.system.constraints())
         zero = zero && c.polynomial.evaluate(grown).contains(0.0);
       if (zero) root = newton(p.system, jacobian, tol, mid);
-      if (root && !head_contains(grown, *root)) root.reset();
+      if (root && !holds_point(grown, *root)) root.reset();
     }
     if (!root) {
       ++counts.certified_without_root;

@@ -26,6 +26,19 @@ double joint_distance(const HandConfiguration& a, const HandConfiguration& b) {
   return worst;
 }
 
+}  // namespace
+
+bool holds_point(const Box& box, const std::vector<double>& point, double relative_slack) {
+  if (box.is_empty() || box.size() < point.size()) return false;
+  for (std::size_t i = 0; i < point.size(); ++i) {
+    const double slack = relative_slack * (1 + std::fabs(point[i]));
+    if (point[i] < box[i].lo() - slack || point[i] > box[i].hi() + slack) return false;
+  }
+  return true;
+}
+
+namespace {
+
 // The checks of one planted grasp's search: the planted configuration among the solutions of a
 // complete search; every certified one a grasp (contacts within 1e-9 m and 1e-9 rad: the
 // Newton check of a grasp), none found twice. A stopped search must hold the plant's point of
@@ -33,14 +46,7 @@ double joint_distance(const HandConfiguration& a, const HandConfiguration& b) {
 void judge(const SolveResult& result, const GraspFormulation& f, const PlantedGrasp& p, long trial,
            bool verbose, GraspStressCounts& counts) {
   const std::vector<double> x = configuration_point(f, p.hand, p.configuration);
-  auto holds = [&](const Box& box) {
-    if (box.is_empty() || box.size() < x.size()) return false;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double slack = 1e-9 * (1 + std::fabs(x[i]));
-      if (x[i] < box[i].lo() - slack || x[i] > box[i].hi() + slack) return false;
-    }
-    return true;
-  };
+  auto holds = [&](const Box& box) { return holds_point(box, x, 1e-9); };
   ++counts.tried;
   const bool complete = result.status == SolveStatus::kComplete;
   (complete ? counts.complete : counts.stopped) += 1;

@@ -3,7 +3,16 @@
 // touches only this file.
 #pragma once
 
+#include <vector>
+
+#include "allgrasp/interval/Box.hpp"
+
 namespace allgrasp {
+
+// Whether the first point.size() variables of `box` hold `point`, each bound widened by
+// `relative_slack` (1 + |x_i|) (a grasp's plant is computed in floating point); shared with
+// the system checks of stress.cpp.
+bool holds_point(const Box& box, const std::vector<double>& point, double relative_slack = 0);
 
 struct GraspStressCounts {
   long tried = 0, complete = 0, stopped = 0, lost = 0;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
+#include "allgrasp/io/ConfigurationJson.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 
 extern char** environ;
@@ -192,18 +193,7 @@ TEST_F(Scale, MpiStoppedGraspKeepsThePlantedConfiguration) {
   const Grasp g = read_grasp_yaml(grasp);
   const HandModel hand = read_hand_yaml(g.hand);
   const GraspFormulation f = formulate_grasp(hand, g);
-  const auto plant_json = json::parse(read_text(kMa1 + "/grasp-points.plant.json"));
-  HandConfiguration plant;
-  for (const auto& contact : g.contacts) {
-    std::vector<double> phi(4);
-    for (int i = 0; i < 4; ++i)
-      phi[i] = plant_json["joints"][contact.finger][i].get<double>() * M_PI / 180.0;
-    plant.joints.push_back(phi);
-  }
-  for (int row = 0; row < 4; ++row)
-    for (int k = 0; k < 4; ++k)
-      plant.object_pose(row, k) =
-          plant_json["object_pose"][row][k].get<double>() * (k == 3 && row < 3 ? 1e-3 : 1.0);
+  const HandConfiguration plant = read_configuration_file(kMa1 + "/grasp-points.plant.json", g);
   const std::vector<double> x = configuration_point(f, hand, plant);
   auto holds = [&](const json& box) {
     for (std::size_t i = 0; i < f.system.original_count(); ++i) {

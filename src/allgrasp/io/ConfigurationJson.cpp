@@ -8,8 +8,9 @@
 namespace allgrasp {
 
 HandConfiguration configuration_from_json(const nlohmann::json& joints, const nlohmann::json& pose,
-                                          const Grasp& grasp, const Units& units) {
-  const double radians = units.radians_per_angle(), metres = units.metres_per_length();
+                                          const Grasp& grasp, const Units& units,
+                                          const std::string& where) {
+  const double radians = units.radians_per_angle();
   HandConfiguration c;
   for (const Contact& contact : grasp.contacts) {
     std::vector<double> phi;
@@ -17,9 +18,7 @@ HandConfiguration configuration_from_json(const nlohmann::json& joints, const nl
       phi.push_back(angle.get<double>() * radians);
     c.joints.push_back(phi);
   }
-  for (int row = 0; row < 3; ++row)
-    for (int k = 0; k < 4; ++k)
-      c.object_pose(row, k) = pose[row][k].get<double>() * (k == 3 ? metres : 1.0);
+  c.object_pose = pose_from_json(pose, units.metres_per_length(), where);
   return c;
 }
 
@@ -74,13 +73,8 @@ HandConfiguration read_configuration_file(const std::string& path, const Grasp& 
   try {
     const auto document = nlohmann::json::parse(in);
     const Units units = units_from_json(document, path);
-    // The pose checked first: configuration_from_json reads its 16 numbers unchecked.
-    const Eigen::Matrix4d pose =
-        pose_from_json(document.at("object_pose"), units.metres_per_length(), path);
-    HandConfiguration c =
-        configuration_from_json(document.at("joints"), document["object_pose"], grasp, units);
-    c.object_pose = pose;
-    return c;
+    return configuration_from_json(document.at("joints"), document.at("object_pose"), grasp, units,
+                                   path);
   } catch (const nlohmann::json::exception& e) {
     // Not JSON, or a field missing or of another type.
     throw InputError(path, std::string("not a configuration file: ") + e.what());

@@ -10,11 +10,13 @@
 
 namespace allgrasp {
 
-// `joints` maps finger names to four angles, `pose` is T_ho (rows); the angles are multiplied
-// by `units.radians_per_angle()` and the translation by `units.metres_per_length()`. The
-// fingers are taken in the order of the grasp's contacts.
+// `joints` maps finger names to their angles, `pose` is T_ho (rows, checked as by
+// pose_from_json); the angles are multiplied by `units.radians_per_angle()` and the translation
+// by `units.metres_per_length()`. The fingers are taken in the order of the grasp's contacts.
+// Errors name `where`; a missing finger or a non-number angle is a JSON exception.
 HandConfiguration configuration_from_json(const nlohmann::json& joints, const nlohmann::json& pose,
-                                          const Grasp& grasp, const Units& units);
+                                          const Grasp& grasp, const Units& units,
+                                          const std::string& where);
 
 // The units of a JSON document's "units" object ({length: m|mm, angle: rad|deg}), a field
 // or the whole object taken from `defaults` where absent. Errors name `where` and the field.
