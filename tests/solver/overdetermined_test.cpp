@@ -64,6 +64,25 @@ bool near_box(const Box& box, const std::vector<double>& x) {
   return true;
 }
 
+// Every certified box of `result` holds a point solving all of `equations` (Gauss-Newton from
+// its midpoint over the first n variables lands in it); returns how many certified boxes hold
+// `planted`.
+int expect_certified_boxes_hold_roots(const SolveResult& result,
+                                      const std::vector<Polynomial>& equations, std::size_t n,
+                                      const std::vector<double>& planted,
+                                      const std::string& label) {
+  int holding_planted = 0;
+  for (const auto& s : result.solutions) {
+    if (!s.certified) continue;
+    const auto root = gauss_newton(equations, test::head(s.box, n).midpoint());
+    EXPECT_TRUE(root) << label << "certified box " << s.box << " holds no solution";
+    if (!root) continue;
+    EXPECT_TRUE(near_box(s.box, *root)) << label << s.box << " " << test::describe_point(*root);
+    if (test::head_contains(s.box, planted)) ++holding_planted;
+  }
+  return holding_planted;
+}
+
 // The planted square system with `extra` equations added: combinations sum_k (a_k + b_k x_r) f_k
 // of its equations (every root of the square system solves them), or, when `planted_only`,
 // fresh random equations g(x) - g(p) that the planted point alone is known to solve.
@@ -170,13 +189,7 @@ TEST(Overdetermined, CombinationsOfTheEquationsKeepEveryRootCertified) {
       EXPECT_TRUE(held) << label << "the root " << test::describe_point(*root)
                         << " is not certified in the over-determined system";
     }
-    const auto all = equations_of(planted.system);
-    for (const auto& f : full.solutions) {
-      if (!f.certified) continue;
-      const auto root = gauss_newton(all, test::head(f.box, n).midpoint());
-      ASSERT_TRUE(root) << label << "certified box " << f.box << " holds no solution";
-      EXPECT_TRUE(near_box(f.box, *root)) << label << f.box << " " << test::describe_point(*root);
-    }
+    expect_certified_boxes_hold_roots(full, equations_of(planted.system), n, planted.point, label);
   }
   EXPECT_GE(roots, 24);
 }
@@ -200,14 +213,8 @@ TEST(Overdetermined, ExtraEquationsThroughThePlantedPointLeaveOnlyIt) {
     ASSERT_EQ(result.status, SolveStatus::kComplete) << label;
     EXPECT_TRUE(test::result_contains(result, planted.point)) << label;
     const auto n = static_cast<std::size_t>(o.variables);
-    const auto all = equations_of(planted.system);
-    for (const auto& s : result.solutions) {
-      if (!s.certified) continue;
-      const auto root = gauss_newton(all, test::head(s.box, n).midpoint());
-      ASSERT_TRUE(root) << label << "certified box " << s.box << " holds no solution";
-      EXPECT_TRUE(near_box(s.box, *root)) << label << s.box << " " << test::describe_point(*root);
-      if (test::head_contains(s.box, planted.point)) ++certified;
-    }
+    certified += expect_certified_boxes_hold_roots(result, equations_of(planted.system), n,
+                                                   planted.point, label);
   }
   EXPECT_GE(certified, 22);
 }
