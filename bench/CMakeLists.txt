@@ -25,7 +25,7 @@ add_custom_target(benchmarks DEPENDS bench_systems bench_components local_ik_bas
 add_executable(stress stress.cpp stress_grasps.cpp)
 target_compile_options(stress PRIVATE ${ALLGRASP_WARNINGS})
 target_link_libraries(stress PRIVATE allgrasp_core)
-add_test(NAME bench.stress COMMAND stress --systems 40 --grasps 1)
+add_test(NAME bench.stress COMMAND stress --systems 40 --grasps 3 --general-grasps 3)
 set_tests_properties(bench.stress PROPERTIES LABELS stress TIMEOUT 600)
 add_test(NAME bench.stress_long COMMAND stress --long)
 set_tests_properties(bench.stress_long PROPERTIES LABELS long TIMEOUT 86400)

@@ -346,18 +346,19 @@ int main(int argc, char** argv) {
   const GraspStressCounts g = stress_grasps(grasps, seed, verbose);
   if (grasps > 0)
     std::printf(
-        "planted grasps: %ld tried, %ld complete, %ld stopped; planted configurations lost: %ld; "
-        "certified %ld, certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
-        g.tried, g.complete, g.stopped, g.lost, g.certified, g.certified_not_grasp, g.duplicates,
-        g.seconds);
+        "planted grasps: %ld tried (%ld with a joint at a limit), %ld complete, %ld stopped; "
+        "planted configurations lost: %ld; certified %ld, certified but not a grasp: %ld, "
+        "certified twice: %ld; %.1f s\n",
+        g.tried, g.at_limits, g.complete, g.stopped, g.lost, g.certified, g.certified_not_grasp,
+        g.duplicates, g.seconds);
   const GraspStressCounts h = stress_general_grasps(general_grasps, seed, verbose);
   if (general_grasps > 0)
     std::printf(
-        "planted grasps of general fingers: %ld tried (%ld more not isolated by their couplings, "
-        "skipped), %ld complete, %ld stopped; planted configurations lost: %ld; certified %ld, "
-        "certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
-        h.tried, h.not_isolated, h.complete, h.stopped, h.lost, h.certified, h.certified_not_grasp,
-        h.duplicates, h.seconds);
+        "planted grasps of general fingers: %ld tried (%ld with a joint at a limit; %ld more not "
+        "isolated by their couplings, skipped), %ld complete, %ld stopped; planted configurations "
+        "lost: %ld; certified %ld, certified but not a grasp: %ld, certified twice: %ld; %.1f s\n",
+        h.tried, h.at_limits, h.not_isolated, h.complete, h.stopped, h.lost, h.certified,
+        h.certified_not_grasp, h.duplicates, h.seconds);
   // CLP aborts that GuardedSimplex turned into LPs that gave nothing (each also printed by
   // CLP's failed assertion on stderr).
   std::printf("LP solver aborts contained: %ld\n", contained_simplex_aborts());

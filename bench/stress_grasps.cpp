@@ -84,6 +84,19 @@ void judge(const SolveResult& result, const GraspFormulation& f, const PlantedGr
                 complete ? "complete" : "stopped", result.solutions.size(), certified.size());
 }
 
+double at_limit_chance(long trial) { return trial % 3 == 2 ? 0.5 : 0.0; }
+
+// Whether a joint of the plant lies exactly at one of its limits.
+bool at_limits(const PlantedGrasp& p) {
+  for (std::size_t j = 0; j < p.configuration.joints.size(); ++j)
+    for (std::size_t i = 0; i < p.configuration.joints[j].size(); ++i) {
+      const Interval& limits = p.hand.fingers[j].joints[i].limits;
+      const double theta = p.configuration.joints[j][i];
+      if (theta == limits.lo() || theta == limits.hi()) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 // Two-finger grasps with the flexions coupled (isolated configurations, seconds each), as in
@@ -103,7 +116,9 @@ GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose) {
     const PlantedGrasp p =
         plant_grasp(hand, rng, 2,
                     {paper_coupling("ring", 2, 3), paper_coupling("ring", 3, 4),
-                     paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)});
+                     paper_coupling("middle", 2, 3), paper_coupling("middle", 3, 4)},
+                    at_limit_chance(trial));
+    counts.at_limits += at_limits(p);
     const GraspFormulation f = formulate_grasp(hand, p.grasp);
     const LiftedSystem lifted = lift(to_normal_form(f.system));
     SolverOptions options;
@@ -137,12 +152,13 @@ GraspStressCounts stress_general_grasps(long count, unsigned long seed, bool ver
             m.joints[static_cast<std::size_t>(q)].limits;
         couplings.push_back(c);
       }
-    const PlantedGrasp p = plant_grasp(hand, rng, fingers, couplings);
+    const PlantedGrasp p = plant_grasp(hand, rng, fingers, couplings, at_limit_chance(trial));
     GraspFormulation f = formulate_grasp(hand, p.grasp);
     if (f.expected_dimension != 0) {
       ++counts.not_isolated;
       continue;
     }
+    counts.at_limits += at_limits(p);
     const std::vector<double> x = configuration_point(f, hand, p.configuration);
     std::uniform_real_distribution<double> where(0.0, 1.0);
     for (std::size_t i = 0; i < 9; ++i) {  // the pose: o1, o2 (unit vectors) and o0

@@ -18,11 +18,13 @@ struct GraspStressCounts {
   long tried = 0, complete = 0, stopped = 0, lost = 0;
   long certified = 0, certified_not_grasp = 0, duplicates = 0;
   long not_isolated = 0;  // general hands whose couplings left a set of positive dimension
+  long at_limits = 0;     // plants with a joint exactly at one of its limits
   double seconds = 0;
 };
 
 // Two-finger grasps of the paper's fingers on jittered MA-I-like hands (random_ma1_like_hand),
-// the flexions coupled, searched whole.
+// the flexions coupled, searched whole. In both kinds, every third plant puts each joint at one
+// of its limits with probability 1/2 (a configuration on the domain's boundary).
 GraspStressCounts stress_grasps(long count, unsigned long seed, bool verbose);
 
 // Two- and three-finger grasps of general fingers (random_general_hand, every structure of

@@ -152,7 +152,7 @@ HandModel random_general_hand(std::mt19937_64& rng, int fingers, int structure) 
 }
 
 PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger_count,
-                         const std::vector<Coupling>& couplings) {
+                         const std::vector<Coupling>& couplings, double at_limit) {
   PlantedGrasp p;
   p.hand = hand;
   const Eigen::Matrix3d rotation =
@@ -164,8 +164,11 @@ PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger
   for (int j = 0; j < finger_count; ++j) {
     const FingerModel& m = hand.fingers[j];
     std::vector<double> theta;
-    for (const FingerJoint& joint : m.joints)
+    for (const FingerJoint& joint : m.joints) {
       theta.push_back(uniform(rng, joint.limits.lo(), joint.limits.hi()));
+      if (at_limit > 0 && uniform(rng, 0, 1) < at_limit)
+        theta.back() = uniform(rng, 0, 1) < 0.5 ? joint.limits.lo() : joint.limits.hi();
+    }
     p.configuration.joints.push_back(theta);
   }
   // A coupled joint follows its partner (in the order given; the callers' couplings keep

@@ -46,9 +46,11 @@ Grasp grasp_of_configuration(const HandModel& hand, const HandConfiguration& con
 
 // A random configuration of the first `finger_count` fingers inside the joint limits (the
 // coupled joints of `couplings` equal), a random object pose in front of the palm, and its grasp
-// carrying `couplings`.
+// carrying `couplings`. Each joint is put exactly at one of its limits with probability
+// `at_limit` (a root on the domain's boundary; 0 draws nothing more, so the streams of callers
+// that do not ask stay as they were).
 PlantedGrasp plant_grasp(const HandModel& hand, std::mt19937_64& rng, int finger_count,
-                         const std::vector<Coupling>& couplings);
+                         const std::vector<Coupling>& couplings, double at_limit = 0);
 
 // The hand and grasp as YAML files (design.md section 4, metres and radians), so that the
 // command line can solve a planted grasp. The grasp file names the hand file by its path.
