@@ -1,20 +1,22 @@
-// The shipped real-hand examples (issue 23): examples/allegro-grasp.yaml and
-// examples/leap-grasp.yaml were made by `allgrasp plant` from their .plant.json configurations
-// (two couplings: isolated). Searched over the object poses within 0.01 of the planted one
-// (every joint over its whole range), each returns the planted configuration, every joint
+// The shipped real-hand examples (issue 23): examples/allegro-grasp.yaml, leap-grasp.yaml and
+// shadow-grasp.yaml were made by `allgrasp plant` from their .plant.json configurations
+// (couplings enough to isolate them). Searched over the object poses within 0.01 of the planted
+// one (every joint over its whole range), each returns the planted configuration, every joint
 // within 1e-6 rad of it by name, certified, and every configuration it returns is a grasp to
-// 1e-9 m and rad. The LEAP hand has no finger of the paper's model: all four go through the
-// general chain contractor.
+// 1e-9 m and rad. The LEAP and Shadow hands' fingers, the Allegro thumb, and every finger of
+// the mirrored (left) and jittered variants go through the general chain contractor.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspSearch.hpp"
+#include "allgrasp/hand/PlantedGrasp.hpp"
 #include "allgrasp/io/HandYaml.hpp"
 #include "allgrasp/solver/BranchAndPrune.hpp"
 #include "allgrasp/solver/LiftedSystem.hpp"
@@ -50,13 +52,14 @@ HandConfiguration planted_configuration(const GraspProblem& problem, const fs::p
   return c;
 }
 
-void expect_planted_found(const std::string& example) {
-  const GraspProblem problem = read_grasp_problem((kExamples / (example + ".yaml")).string());
-  const HandConfiguration planted =
-      planted_configuration(problem, kExamples / (example + ".plant.json"));
-  GraspFormulation f = formulate_grasp(problem.hand, problem.grasp);
+// Searched over the object poses within 0.01 of the planted one: the planted configuration
+// comes back once, certified, and every configuration returned is a grasp.
+void expect_planted_found(const HandModel& hand, const Grasp& grasp,
+                          const HandConfiguration& planted, const std::string& label) {
+  SCOPED_TRACE(label);
+  GraspFormulation f = formulate_grasp(hand, grasp);
   ASSERT_EQ(f.expected_dimension, 0);
-  const std::vector<double> x = configuration_point(f, problem.hand, planted);
+  const std::vector<double> x = configuration_point(f, hand, planted);
   for (int i = 0; i < 9; ++i) {
     auto& variable = f.system.variables()[static_cast<std::size_t>(i)];
     variable.domain = intersect(variable.domain, Interval(x[i] - 0.01, x[i] + 0.01));
@@ -64,13 +67,13 @@ void expect_planted_found(const std::string& example) {
   SolverOptions options;
   options.search.threads = 2;
   options.search.time_limit = 600;
-  options = grasp_search_options(problem.hand, problem.grasp, f, options);
+  options = grasp_search_options(hand, grasp, f, options);
   const SolveResult r = solve(lift(to_normal_form(f.system)), options);
   ASSERT_EQ(r.status, SolveStatus::kComplete);
   int found = 0;
   for (const auto& box : r.solutions) {
     const HandConfiguration c = decode_configuration(f, box.box);
-    const GraspResidual residual = grasp_residual(problem.hand, problem.grasp, c);
+    const GraspResidual residual = grasp_residual(hand, grasp, c);
     EXPECT_LT(residual.distance, 1e-9);
     EXPECT_LT(residual.normal_angle, 1e-9);
     EXPECT_TRUE(box.certified);
@@ -81,7 +84,104 @@ void expect_planted_found(const std::string& example) {
           same = false;
     if (same) ++found;
   }
-  EXPECT_EQ(found, 1) << example << ": " << r.solutions.size() << " solutions";
+  EXPECT_EQ(found, 1) << label << ": " << r.solutions.size() << " solutions";
+}
+
+void expect_planted_found(const std::string& example) {
+  const GraspProblem problem = read_grasp_problem((kExamples / (example + ".yaml")).string());
+  expect_planted_found(problem.hand, problem.grasp,
+                       planted_configuration(problem, kExamples / (example + ".plant.json")),
+                       example);
+}
+
+// The hand moved by `change` (points and directions of the palm frame): joint points and the
+// tip frame's origin by `point`, axes, the tip frame's rotation and so its contact and normal by
+// `direction`. A reflection turns every axis about: a joint's rotation conjugated by a
+// reflection M is the rotation by the same angle about -M a, so the moved finger at the same
+// angles is the mirror image of the shipped one. Fingers are the paper's only if they still
+// fit it.
+template <class Point, class Direction>
+HandModel moved_hand(HandModel hand, Point point, Direction direction, bool reflection) {
+  for (FingerModel& finger : hand.fingers) {
+    for (FingerJoint& joint : finger.joints) {
+      joint.point = point(joint.point);
+      joint.axis = (reflection ? -1.0 : 1.0) * direction(joint.axis);
+      joint.axis.normalize();
+    }
+    const Eigen::Matrix3d r = finger.tip_frame.linear();
+    Eigen::Matrix3d moved;
+    for (int k = 0; k < 3; ++k) moved.col(k) = direction(r.col(k));
+    if (reflection) moved = moved * Eigen::Vector3d(-1, 1, 1).asDiagonal();  // M r M, M = x -> -x
+    finger.tip_frame.linear() = moved;
+    finger.tip_frame.translation() = point(finger.tip_frame.translation());
+    if (reflection) {
+      finger.tip.x() = -finger.tip.x();
+      finger.tip_normal.x() = -finger.tip_normal.x();
+    }
+    finger.paper = paper_finger_of_chain(finger);
+  }
+  hand.palm.reset();
+  return hand;
+}
+
+// The left hand: the shipped right hand mirrored in the palm's x = 0 plane (fingers along z
+// or x stay fingers; every chain turns the other way).
+HandModel mirrored(const HandModel& hand) {
+  const auto flip = [](const Eigen::Vector3d& v) { return Eigen::Vector3d(-v.x(), v.y(), v.z()); };
+  return moved_hand(hand, flip, flip, true);
+}
+
+// Every joint point and the tip frame moved by up to 1 mm and every axis turned by up to
+// 0.02 rad, each on its own (a hand as built, not as drawn: no two axes parallel any more, so
+// every finger is a general chain).
+HandModel jittered(HandModel hand, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto shift = [&] {
+    return Eigen::Vector3d(1e-3 * unit(rng), 1e-3 * unit(rng), 1e-3 * unit(rng));
+  };
+  const auto turn = [&] {
+    return Eigen::AngleAxisd(0.02 * unit(rng),
+                             Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized())
+        .toRotationMatrix();
+  };
+  for (FingerModel& finger : hand.fingers) {
+    for (FingerJoint& joint : finger.joints) {
+      joint.point += shift();
+      joint.axis = (turn() * joint.axis).normalized();
+    }
+    finger.tip_frame.translation() += shift();
+    finger.tip_frame.linear() = turn() * finger.tip_frame.linear();
+    finger.paper = paper_finger_of_chain(finger);
+  }
+  hand.palm.reset();
+  return hand;
+}
+
+// The shipped examples' configurations on the left hands and on jittered right hands: the
+// grasp each configuration makes there (allgrasp plant's forward kinematics) searched as the
+// shipped one is.
+void expect_variants_found(const std::string& example) {
+  const GraspProblem problem = read_grasp_problem((kExamples / (example + ".yaml")).string());
+  const HandConfiguration planted =
+      planted_configuration(problem, kExamples / (example + ".plant.json"));
+  std::mt19937_64 rng(23);
+  const int fingers = static_cast<int>(problem.grasp.contacts.size());
+  for (int variant = 0; variant < 3; ++variant) {
+    const HandModel hand = variant == 0 ? mirrored(problem.hand) : jittered(problem.hand, rng);
+    if (variant == 0)  // the mirror image at the same angles
+      for (int j = 0; j < fingers; ++j) {
+        const FingertipContact right = finger_contact(problem.hand.fingers[j], planted.joints[j]),
+                               left = finger_contact(hand.fingers[j], planted.joints[j]);
+        const Eigen::Vector3d flip(-1, 1, 1);
+        EXPECT_LT((left.point - flip.cwiseProduct(right.point)).norm(), 1e-12) << example;
+        EXPECT_LT((left.normal - flip.cwiseProduct(right.normal)).norm(), 1e-12) << example;
+      }
+    Grasp grasp = grasp_of_configuration(hand, planted, fingers);
+    grasp.couplings = problem.grasp.couplings;
+    expect_planted_found(
+        hand, grasp, planted,
+        example + (variant == 0 ? ", mirrored" : ", jittered " + std::to_string(variant)));
+  }
 }
 
 TEST(RealHandPlanted, AllegroReturnsThePlantedConfiguration) {
@@ -92,6 +192,19 @@ TEST(RealHandPlanted, AllegroReturnsThePlantedConfiguration) {
 TEST(RealHandPlanted, LeapReturnsThePlantedConfiguration) {
   SKIP_WITHOUT_HANDS();
   expect_planted_found("leap-grasp");
+}
+
+// An MJCF hand: three general fingers (the abduction across the finger, not along it as in
+// the paper's) with J1 = J2 coupled as the tendon drives them, and the five-joint thumb.
+TEST(RealHandPlanted, ShadowReturnsThePlantedConfiguration) {
+  SKIP_WITHOUT_HANDS();
+  expect_planted_found("shadow-grasp");
+}
+
+TEST(RealHandPlanted, MirroredAndJitteredHandsReturnThePlantedConfiguration) {
+  SKIP_WITHOUT_HANDS();
+  for (const char* example : {"allegro-grasp", "leap-grasp", "shadow-grasp"})
+    expect_variants_found(example);
 }
 
 }  // namespace
