@@ -4,7 +4,8 @@
 // one (every joint over its whole range), each returns the planted configuration, every joint
 // within 1e-6 rad of it by name, certified, and every configuration it returns is a grasp to
 // 1e-9 m and rad. The LEAP and Shadow hands' fingers, the Allegro thumb, and every finger of
-// the mirrored (left) and jittered variants go through the general chain contractor.
+// the mirrored (left) and jittered variants go through the general chain contractor; three-finger
+// grasps (the thumb and two fingers) are made from the same configurations.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -199,6 +200,44 @@ TEST(RealHandPlanted, LeapReturnsThePlantedConfiguration) {
 TEST(RealHandPlanted, ShadowReturnsThePlantedConfiguration) {
   SKIP_WITHOUT_HANDS();
   expect_planted_found("shadow-grasp");
+}
+
+// Three fingers, thumb included: the shipped example without its third finger (the ring, or
+// Shadow's ring), the couplings of the fingers left kept, and thumb joint q + 1 coupled to
+// joint q with the plant's offset (theta_{q+1} = theta_q + o) until the configurations are
+// isolated again.
+void expect_three_fingers_found(const std::string& example) {
+  const GraspProblem problem = read_grasp_problem((kExamples / (example + ".yaml")).string());
+  HandConfiguration planted = planted_configuration(problem, kExamples / (example + ".plant.json"));
+  HandModel hand = problem.hand;
+  ASSERT_EQ(hand.fingers.size(), 4u);
+  const std::string dropped = hand.fingers[2].name;
+  hand.fingers.erase(hand.fingers.begin() + 2);
+  planted.joints.erase(planted.joints.begin() + 2);
+  Grasp grasp = grasp_of_configuration(hand, planted, 3);
+  int free = 6 - 5 * 3;
+  for (const FingerModel& f : hand.fingers) free += f.joint_count();
+  for (const Coupling& c : problem.grasp.couplings)
+    if (hand.find_joint(c.first).found() && hand.find_joint(c.second).found()) {
+      grasp.couplings.push_back(c);
+      --free;
+    }
+  const FingerModel& thumb = hand.fingers[2];
+  for (int q = 0; q + 1 < thumb.joint_count() && free > 0; ++q, --free) {
+    Coupling c;
+    c.first = thumb.joints[static_cast<std::size_t>(q)].name;
+    c.second = thumb.joints[static_cast<std::size_t>(q) + 1].name;
+    c.offset = planted.joints[2][static_cast<std::size_t>(q) + 1] -
+               planted.joints[2][static_cast<std::size_t>(q)];
+    grasp.couplings.push_back(c);
+  }
+  expect_planted_found(hand, grasp, planted, example + ", without " + dropped);
+}
+
+TEST(RealHandPlanted, ThreeFingerGraspsWithTheThumbReturnThePlantedConfiguration) {
+  SKIP_WITHOUT_HANDS();
+  for (const char* example : {"allegro-grasp", "leap-grasp", "shadow-grasp"})
+    expect_three_fingers_found(example);
 }
 
 TEST(RealHandPlanted, MirroredAndJitteredHandsReturnThePlantedConfiguration) {
