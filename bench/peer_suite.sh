@@ -4,7 +4,9 @@
 # developers, not shipped) and on the project's bench/systems. One process at a time, the three
 # solvers alternating file by file, each repetition in a rotated order, one core each
 # (allgrasp --threads 1; ibexsolve and phc -b are sequential). Times are CPU seconds (user +
-# system) of the whole process, from GNU time; the table gives medians over the repetitions,
+# system) of the whole process, from bench/cpu_time.py (the kernel's accounting, to the
+# microsecond: GNU time's 0.01 s made ratios of the smallest files meaningless); the table
+# gives medians over the repetitions,
 # and each peer's median divided by allgrasp's (above 1: allgrasp is faster).
 #
 #   bench/peer_suite.sh [BUILD_DIR] [TIME_LIMIT_SECONDS] [--repetitions N] [--only NAME]...
@@ -44,8 +46,8 @@ converter="$build/bench/minibex_to_phc"
 for tool in "$allgrasp" "$converter"; do
   [ -x "$tool" ] || { echo "peer_suite.sh: $tool is missing (make bench BUILD=$build)" >&2; exit 2; }
 done
-[ -x /usr/bin/time ] || { echo "peer_suite.sh: GNU time (/usr/bin/time, Debian 'time') is needed" >&2; exit 2; }
 python="$(command -v python3)" || { echo "peer_suite.sh: python3 is needed to read allgrasp's JSON" >&2; exit 2; }
+timer=("$python" "$here/bench/cpu_time.py")
 
 ibex="$shared/peers/ibex/ibexsolve"
 ibex_note=""
@@ -94,15 +96,15 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 # Each run appends "solver file count certified status seconds" to $work/runs.
-# GNU time's last line ("U S"; a line before it says when the command was killed).
-cpu_seconds() { tail -1 "$1" | awk '{printf "%.3f", $1 + $2}'; }
+# cpu_time.py's line ("U S").
+cpu_seconds() { tail -1 "$1" | awk '{printf "%.4f", $1 + $2}'; }
 # "stopped" when the run used more CPU seconds than the limit, else the given status.
 within_limit() { awk -v t="$1" -v l="$limit" -v s="$2" 'BEGIN { print (t > l ? "stopped" : s) }'; }
 wall_limit=$(awk -v l="$limit" 'BEGIN { print 8 * l }')
 
 run_allgrasp() {
   local f="$1"
-  /usr/bin/time -f "%U %S" -o "$work/time" "$allgrasp" solve "$f" --threads 1 \
+  "${timer[@]}" "$work/time" "$allgrasp" solve "$f" --threads 1 \
     --time-limit "$wall_limit" --json "$work/out.json" > /dev/null 2> "$work/err" || true
   if [ ! -s "$work/out.json" ]; then
     echo "allgrasp $f ? ? failed $(cpu_seconds "$work/time")" >> "$work/runs"; return
@@ -121,7 +123,7 @@ PY
 run_ibex() {
   local f="$1"
   if [ -z "$ibex" ]; then echo "ibex $f - - absent 0" >> "$work/runs"; return; fi
-  /usr/bin/time -f "%U %S" -o "$work/time" "$ibex" "$f" -o "$work/out.cov" --timeout="$wall_limit" \
+  "${timer[@]}" "$work/time" "$ibex" "$f" -o "$work/out.cov" --timeout="$wall_limit" \
     > "$work/ibex.txt" 2>&1 || true
   local sol unk bnd status
   sol=$(sed -n 's/.*number of solution boxes:[^0-9]*\([0-9]*\).*/\1/p' "$work/ibex.txt" | head -1)
@@ -145,7 +147,7 @@ run_phc() {
   fi
   rm -f "$work/out.phc"
   local status=complete
-  ( cd "$work" && /usr/bin/time -f "%U %S" -o "$work/time" timeout "$wall_limit" phc -b in.phc out.phc \
+  ( cd "$work" && "${timer[@]}" "$work/time" timeout "$wall_limit" phc -b in.phc out.phc \
       > /dev/null 2>&1 ) || status=stopped
   local t; t="$(cpu_seconds "$work/time" 2> /dev/null || echo 0)"
   status="$(within_limit "$t" "$status")"
