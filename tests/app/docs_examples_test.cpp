@@ -105,4 +105,49 @@ TEST_F(DocsExamples, ReadmeFirstGraspIsReadWithTheShippedHand) {
   EXPECT_NE(head.find("expected dimension 2"), std::string::npos) << head;
 }
 
+// Every shipped grasp made by `allgrasp plant` (examples/NAME.yaml beside NAME.plant.json) is
+// still what its configuration makes: a change to how hands are read (URDF, MJCF, YAML) or to
+// the forward kinematics shows here, not as an example whose planted configuration is lost.
+TEST_F(DocsExamples, ShippedPlantedGraspsAreTheirConfigurationsGrasps) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "examples")) {
+    const std::string file = entry.path().filename().string();
+    const std::string suffix = ".plant.json";
+    if (file.size() <= suffix.size() ||
+        file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const fs::path grasp_file =
+        kSource / "examples" / (file.substr(0, file.size() - suffix.size()) + ".yaml");
+    ASSERT_TRUE(fs::exists(grasp_file)) << file << " has no grasp beside it";
+    SCOPED_TRACE(grasp_file.string());
+    const allgrasp::Grasp shipped = allgrasp::read_grasp_yaml(grasp_file.string());
+    const fs::path hand = fs::path(shipped.hand);
+    // The real hands' files name their descriptions in ../shared/data/hands.
+    if (read_text(hand).find("description:") != std::string::npos &&
+        !fs::exists(fs::path(ALLGRASP_SHARED_DATA) / "hands" / "README.md")) {
+      std::printf("%s: its hand's description is in the shared data, absent: skipped\n",
+                  file.c_str());
+      continue;
+    }
+    const std::string command = "cd '" + (kSource / "examples").string() + "' && '" +
+                                ALLGRASP_BINARY + "' plant '" + hand.filename().string() + "' '" +
+                                file + "' > '" + (dir_ / "planted.yaml").string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const allgrasp::Grasp planted = allgrasp::read_grasp_yaml((dir_ / "planted.yaml").string());
+    ASSERT_EQ(planted.contacts.size(), shipped.contacts.size());
+    for (std::size_t i = 0; i < planted.contacts.size(); ++i) {
+      EXPECT_EQ(planted.contacts[i].finger, shipped.contacts[i].finger);
+      EXPECT_LT((planted.contacts[i].point - shipped.contacts[i].point).norm(), 1e-12);  // metres
+      EXPECT_LT((planted.contacts[i].normal - shipped.contacts[i].normal).norm(), 1e-12);
+    }
+    ASSERT_EQ(planted.couplings.size(), shipped.couplings.size());
+    for (std::size_t i = 0; i < planted.couplings.size(); ++i) {
+      EXPECT_EQ(planted.couplings[i].first, shipped.couplings[i].first);
+      EXPECT_EQ(planted.couplings[i].second, shipped.couplings[i].second);
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
+}
+
 }  // namespace
