@@ -59,6 +59,16 @@ class DocsExamples : public allgrasp::test::ProgramTest {
   }
 };
 
+// The same fingers in the same order, points and normals within 1e-12 (metres).
+void expect_same_contacts(const allgrasp::Grasp& a, const allgrasp::Grasp& b) {
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    EXPECT_EQ(a.contacts[i].finger, b.contacts[i].finger);
+    EXPECT_LT((a.contacts[i].point - b.contacts[i].point).norm(), 1e-12);
+    EXPECT_LT((a.contacts[i].normal - b.contacts[i].normal).norm(), 1e-12);
+  }
+}
+
 TEST_F(DocsExamples, FormatsHandAndGraspAreReadAsTheTextSays) {
   const auto blocks = yaml_blocks(kSource / "docs" / "formats.md");
   ASSERT_GE(blocks.size(), 2u) << "docs/formats.md: a hand and a grasp example";
@@ -85,12 +95,7 @@ TEST_F(DocsExamples, FormatsPlantedConfigurationGivesTheGraspExample) {
   ASSERT_EQ(std::system(command.c_str()), 0);
   const allgrasp::Grasp planted = allgrasp::read_grasp_yaml((dir_ / "planted.yaml").string());
   const allgrasp::Grasp example = allgrasp::read_grasp_yaml((dir_ / "example.yaml").string());
-  ASSERT_EQ(planted.contacts.size(), example.contacts.size());
-  for (std::size_t i = 0; i < planted.contacts.size(); ++i) {
-    EXPECT_EQ(planted.contacts[i].finger, example.contacts[i].finger);
-    EXPECT_LT((planted.contacts[i].point - example.contacts[i].point).norm(), 1e-12);  // metres
-    EXPECT_LT((planted.contacts[i].normal - example.contacts[i].normal).norm(), 1e-12);
-  }
+  expect_same_contacts(planted, example);
   EXPECT_EQ(planted.couplings.size(), example.couplings.size());
 }
 
@@ -134,12 +139,7 @@ TEST_F(DocsExamples, ShippedPlantedGraspsAreTheirConfigurationsGrasps) {
                                 file + "' > '" + (dir_ / "planted.yaml").string() + "'";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     const allgrasp::Grasp planted = allgrasp::read_grasp_yaml((dir_ / "planted.yaml").string());
-    ASSERT_EQ(planted.contacts.size(), shipped.contacts.size());
-    for (std::size_t i = 0; i < planted.contacts.size(); ++i) {
-      EXPECT_EQ(planted.contacts[i].finger, shipped.contacts[i].finger);
-      EXPECT_LT((planted.contacts[i].point - shipped.contacts[i].point).norm(), 1e-12);  // metres
-      EXPECT_LT((planted.contacts[i].normal - shipped.contacts[i].normal).norm(), 1e-12);
-    }
+    expect_same_contacts(planted, shipped);
     ASSERT_EQ(planted.couplings.size(), shipped.couplings.size());
     for (std::size_t i = 0; i < planted.couplings.size(); ++i) {
       EXPECT_EQ(planted.couplings[i].first, shipped.couplings[i].first);
