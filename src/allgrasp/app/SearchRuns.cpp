@@ -47,7 +47,7 @@ GraspSearch prepare_grasp_search(const HandModel& hand, const Grasp& grasp, Solv
 
 nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
                                  const GraspSearch& search, const SolveResult& result,
-                                 double path_spacing) {
+                                 double path_spacing, const CollisionScene* collisions) {
   const GraspFormulation& f = search.formulation;
   const PolynomialSystem& form = search.lifted.form.system;
   // As `grasp`: a curve's points every box width by default, and a joint at its limit within
@@ -56,7 +56,7 @@ nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
       f.system, solution_boxes(result), form.original_count(), f.expected_dimension == 1,
       path_spacing > 0 ? path_spacing : search.options.search.sigma);
   return grasp_json(hand, grasp, f, result, solution_json(form, result), analysis,
-                    search.options.search.sigma);
+                    search.options.search.sigma, collisions);
 }
 
 std::optional<BestConfiguration> add_planner_answers(

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "allgrasp/hand/BestConfiguration.hpp"
+#include "allgrasp/hand/CollisionScene.hpp"
 #include "allgrasp/hand/GraspFormulation.hpp"
 #include "allgrasp/hand/GraspObjective.hpp"
 #include "allgrasp/hand/HandModel.hpp"
@@ -45,10 +46,12 @@ struct GraspSearch {
 };
 GraspSearch prepare_grasp_search(const HandModel& hand, const Grasp& grasp, SolverOptions options,
                                  bool sigma_given);
-// What `allgrasp grasp` writes: curves traced every path_spacing of arc length (0: sigma).
+// What `allgrasp grasp` writes: curves traced every path_spacing of arc length (0: sigma);
+// with `collisions`, every configuration and path point classified against that scene.
 nlohmann::json grasp_search_json(const HandModel& hand, const Grasp& grasp,
                                  const GraspSearch& search, const SolveResult& result,
-                                 double path_spacing = 0);
+                                 double path_spacing = 0,
+                                 const CollisionScene* collisions = nullptr);
 
 // What a planner asks of a grasp besides every configuration (`grasp --best`, `--samples`).
 struct PlannerQueries {

@@ -178,23 +178,16 @@ struct SolveSetup {
 
 int run_solve(const std::string& file, const SolverOptions& base, const SolveSetup& setup,
               const std::string& json_path, bool table, Persistence& persistence) {
-  const PolynomialSystem system = read_minibex_file(file, setup.reading);
-  const NormalForm form = to_normal_form(system);
-  const LiftedSystem lifted = lift(form);
-  SolverOptions options = base;
-  // No LPs on a cosine its sine fixes over the box's arc of the angle (or the reverse), judged
-  // box by box: propagation bounds it from the other (docs/benchmarks.md, "Trigonometric LPs
-  // left out").
-  if (!setup.all_trigonometry_lps) options.relaxation.angles = trigonometric_pairs(form.system);
+  const SystemSearch search = prepare_system_search(read_minibex_file(file, setup.reading), base,
+                                                    setup.all_trigonometry_lps);
+  SolverOptions options = search.options;
   const bool terminal = isatty(STDERR_FILENO);
   if (terminal) options.output.progress = print_progress;
-  const SolveResult result = solve_input(file, lifted, options, persistence);
+  const SolveResult result = solve_input(file, search.lifted, options, persistence);
   if (!leading()) return 0;
-  auto json = solution_json(form.system, result);
-  add_components(json, analyse_solutions(form.system, solution_boxes(result),
-                                         form.system.original_count(), false, 0));
+  const auto json = system_search_json(search, result);
   if (table) {
-    std::cout << solution_table(form.system, result);
+    std::cout << solution_table(search.lifted.form.system, result);
     if (!json_path.empty()) write_output(json_path, json.dump(1) + "\n");
   } else {
     write_output(json_path, json.dump(1) + "\n");
@@ -283,20 +276,17 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
               const PathOptions& paths, const PlannerQueries& planner, bool table,
               Persistence& persistence) {
   const GraspProblem p = read_grasp_problem(grasp_file, hand_file);
-  const GraspFormulation f = formulate_grasp(p.hand, p.grasp);
+  GraspSearch search = prepare_grasp_search(p.hand, p.grasp, options, sigma_given);
+  const GraspFormulation& f = search.formulation;
   // Read before the search, so that a bad objective is reported at once.
   std::optional<GraspObjective> objective;
   if (!planner.best.empty())
     objective = parse_grasp_objective(planner.best, p.hand, p.grasp, f, "--best");
-  if (!sigma_given)
-    options.search.sigma = default_solver_options(grasp_problem_kind(f)).search.sigma;
-  options = grasp_search_options(p.hand, p.grasp, f, options);
-  if (lp_productive) options.relaxation.productive_fraction = *lp_productive;
-  if (paths.collision_free) options = discard_colliding_boxes(options, p.hand, p.grasp, f);
-  const NormalForm form = to_normal_form(f.system);
-  const LiftedSystem lifted = lift(form);
-  if (isatty(STDERR_FILENO)) options.output.progress = print_progress;
-  SolveResult result = solve_input(grasp_file, lifted, options, persistence);
+  if (lp_productive) search.options.relaxation.productive_fraction = *lp_productive;
+  if (paths.collision_free)
+    search.options = discard_colliding_boxes(search.options, p.hand, p.grasp, f);
+  if (isatty(STDERR_FILENO)) search.options.output.progress = print_progress;
+  SolveResult result = solve_input(grasp_file, search.lifted, search.options, persistence);
   if (!leading()) return 0;
   std::optional<CollisionScene> scene;
   if (paths.collisions || paths.collision_free) scene.emplace(p.hand, p.grasp);
@@ -306,17 +296,12 @@ int run_grasp(const std::string& grasp_file, const std::string& hand_file, Solve
     std::erase_if(result.solutions, [&](const SolutionBox& s) {
       return classify_box(*scene, f, s.box) == CollisionClass::kColliding;
     });
-  // A curve's points every box width by default: as fine as the cover resolves it. A joint
-  // counts as at its limit within one box width (the cover's resolution of cosine and sine).
-  const SolutionAnalysis analysis = analyse_solutions(
-      f.system, solution_boxes(result), form.system.original_count(), f.expected_dimension == 1,
-      paths.spacing > 0 ? paths.spacing : options.search.sigma);
-  auto json = grasp_json(p.hand, p.grasp, f, result, solution_json(form.system, result), analysis,
-                         options.search.sigma, scene ? &*scene : nullptr);
+  auto json =
+      grasp_search_json(p.hand, p.grasp, search, result, paths.spacing, scene ? &*scene : nullptr);
   PlannerQueries queries = planner;
   queries.best_options.stop_request = &stop_signal;
-  if (const auto best = add_planner_answers(json, p.hand, p.grasp, f, lifted, options, result,
-                                            objective ? &*objective : nullptr, queries))
+  if (const auto best = add_planner_answers(json, p.hand, p.grasp, f, search.lifted, search.options,
+                                            result, objective ? &*objective : nullptr, queries))
     std::fprintf(stderr, "%s: best %s: %s, %ld boxes in %d rounds\n", grasp_file.c_str(),
                  planner.best.c_str(),
                  best->found ? (best->certified ? "certified" : "not certified")
