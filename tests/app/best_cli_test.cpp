@@ -4,6 +4,7 @@
 // ~0, and --samples gives the two configurations, each refined and labelled; --table shows both.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +120,33 @@ TEST_F(BestCli, NearestThePlantReturnsItAndSamplesGiveBothConfigurations) {
     EXPECT_LE(s.at("residual").at("equations").get<double>(), 1e-9);
     EXPECT_LT(s.at("residual").at("distance").get<double>(), 1e-9);
   }
+}
+
+// --time-limit bounds the whole run, the refinement of --best included: on the three-finger
+// MA-I example (dimension 3; its whole search and refinement take about two minutes on two
+// threads) a 3 s limit ends the run in seconds, stopped, with a best configuration that is a
+// grasp and its proven bound, and says it is not certified. Before, the refinement ignored the
+// limit and ran on over the stopped search's open boxes for minutes.
+TEST_F(BestCli, TimeLimitBoundsTheRefinementOfTheBest) {
+  const fs::path result = dir_ / "result.json";
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome r =
+      run("grasp " + quoted(std::string(ALLGRASP_SOURCE_DIR) + "/examples/ma1-three-finger.yaml") +
+              " --threads 2 --time-limit 3 --best limits --json " + quoted(result.string()),
+          kSeconds);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(seconds, 60) << "the limit was 3 s";
+  const json j = json::parse(read_text(result));
+  EXPECT_EQ(j.at("status"), "stopped");
+  const json& best = j.at("best");
+  ASSERT_TRUE(best.at("found").get<bool>());
+  EXPECT_FALSE(best.at("complete").get<bool>());
+  EXPECT_EQ(best.at("sense"), "maximise");
+  // Maximised: the bound is above the value.
+  EXPECT_GE(best.at("bound").get<double>(), best.at("value").get<double>());
+  EXPECT_LE(best.at("residual").at("equations").get<double>(), 1e-9);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "allgrasp/app/SearchRuns.hpp"
 
+#include <algorithm>
+
 #include "allgrasp/hand/GraspSearch.hpp"
 #include "allgrasp/hand/SampleConfigurations.hpp"
 #include "allgrasp/io/GraspJson.hpp"
@@ -65,7 +67,13 @@ std::optional<BestConfiguration> add_planner_answers(
     const SolveResult& result, const GraspObjective* objective, const PlannerQueries& queries) {
   std::optional<BestConfiguration> best;
   if (objective) {
-    best = best_configuration(lifted, options, result, *objective, queries.best_options);
+    // A time limit bounds the whole run: the refinement gets what the search left of it (and
+    // with none left, the best of the cover as it stands, with its bound).
+    BestOptions best_options = queries.best_options;
+    if (options.search.time_limit > 0)
+      best_options.time_limit =
+          std::max(options.search.time_limit - result.statistics.seconds, 1e-3);
+    best = best_configuration(lifted, options, result, *objective, best_options);
     json["best"] = best_json(hand, grasp, formulation, *objective, queries.best, *best,
                              queries.best_options.tolerance);
   }

@@ -63,7 +63,8 @@ struct PlannerQueries {
 // "best" when `objective` is given (queries.best read by parse_grasp_objective, before the
 // search so that a bad one is reported at once) and "samples" when queries.samples > 0, as
 // `allgrasp grasp` writes them; returns the best configuration when asked for. `lifted`,
-// `options` and `result` are the grasp's search (the refinement of the best searches as it).
+// `options` and `result` are the grasp's search (the refinement of the best searches as it,
+// within what the search left of options.search.time_limit).
 std::optional<BestConfiguration> add_planner_answers(
     nlohmann::json& json, const HandModel& hand, const Grasp& grasp,
     const GraspFormulation& formulation, const LiftedSystem& lifted, const SolverOptions& options,

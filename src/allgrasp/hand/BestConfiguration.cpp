@@ -1,6 +1,7 @@
 #include "allgrasp/hand/BestConfiguration.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -92,6 +93,7 @@ Box lifted_box(const LiftedSystem& lifted, const Box& form_box) {
 BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOptions& search,
                                      const SolveResult& result, const GraspObjective& objective,
                                      const BestOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   BestConfiguration out;
   Incumbent incumbent(lifted.form.system, objective);
   LinearRelaxationContractor::Options relaxation_options;
@@ -146,7 +148,11 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
     for (const auto& p : pieces)
       if (!p.certified) refine.push_back(lifted_box(lifted, p.box));
     const long budget = options.max_boxes - out.boxes_processed;
-    const bool stop = options.stop_request && options.stop_request->load();
+    const double time_left =
+        options.time_limit -
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool stop = (options.stop_request && options.stop_request->load()) ||
+                      (options.time_limit > 0 && time_left <= 0);
     // A certified box holds one solution, which its midpoint's projection has found: its bound
     // and that value agree to its tiny width, so it is never left open for long.
     if (refine.empty() || budget <= 0 || stop || sigma / 2 < 1e-12) break;
@@ -154,7 +160,7 @@ BestConfiguration best_configuration(const LiftedSystem& lifted, const SolverOpt
     SolverOptions o = search;
     o.search.sigma = sigma;
     o.search.max_boxes = budget;
-    o.search.time_limit = 0;
+    o.search.time_limit = options.time_limit > 0 ? time_left : 0;
     o.search.stop_request = options.stop_request;
     o.output.checkpoint = nullptr;
     o.output.progress = nullptr;

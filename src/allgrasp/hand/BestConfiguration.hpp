@@ -27,6 +27,7 @@ namespace allgrasp {
 struct BestOptions {
   double tolerance = 1e-3;  // on the objective: stop once value - bound <= tolerance
   long max_boxes = 200000;  // boxes the searches of the refinement may process, in all
+  double time_limit = 0;    // seconds the refinement may take, in all (0: no limit)
   const std::atomic<bool>* stop_request = nullptr;
 };
 
