@@ -36,7 +36,8 @@ def solve_grasp(grasp, sigma=None, threads=None, time_limit=None, progress=None,
 
     sigma: width of the solution boxes (default: 1e-6 for isolated configurations, 0.05 for
         curves and surfaces). threads: worker threads (default: all cores). time_limit:
-        seconds (default: none), then status 'stopped'. max_boxes: stop after so many boxes.
+        seconds for the whole call, the refinement of best included (default: none), then
+        status 'stopped'. max_boxes: stop after so many boxes.
     path_spacing: arc length between a curve path's points (default: sigma).
     best: also find the best configuration for an objective, written as the command line's
         --best takes it: "nearest:NAME=VALUE[@WEIGHT],..." (the grasp's angle unit),
