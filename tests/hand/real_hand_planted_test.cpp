@@ -95,41 +95,26 @@ void expect_planted_found(const std::string& example) {
                        example);
 }
 
-// The hand moved by `change` (points and directions of the palm frame): joint points and the
-// tip frame's origin by `point`, axes, the tip frame's rotation and so its contact and normal by
-// `direction`. A reflection turns every axis about: a joint's rotation conjugated by a
-// reflection M is the rotation by the same angle about -M a, so the moved finger at the same
-// angles is the mirror image of the shipped one. Fingers are the paper's only if they still
-// fit it.
-template <class Point, class Direction>
-HandModel moved_hand(HandModel hand, Point point, Direction direction, bool reflection) {
+// The left hand: the shipped right hand mirrored in the palm's x = 0 plane by M = diag(-1, 1,
+// 1). A joint's rotation conjugated by a reflection is the rotation by the same angle about
+// -M a, so with every axis turned so the mirrored finger at the same angles is the mirror image
+// of the shipped one; the tip frame's rotation R becomes M R M (proper again), its contact and
+// normal M t, M n. Fingers are the paper's only if they still fit it.
+HandModel mirrored(HandModel hand) {
+  const Eigen::Matrix3d M = Eigen::Vector3d(-1, 1, 1).asDiagonal();
   for (FingerModel& finger : hand.fingers) {
     for (FingerJoint& joint : finger.joints) {
-      joint.point = point(joint.point);
-      joint.axis = (reflection ? -1.0 : 1.0) * direction(joint.axis);
-      joint.axis.normalize();
+      joint.point = M * joint.point;
+      joint.axis = -(M * joint.axis);
     }
-    const Eigen::Matrix3d r = finger.tip_frame.linear();
-    Eigen::Matrix3d moved;
-    for (int k = 0; k < 3; ++k) moved.col(k) = direction(r.col(k));
-    if (reflection) moved = moved * Eigen::Vector3d(-1, 1, 1).asDiagonal();  // M r M, M = x -> -x
-    finger.tip_frame.linear() = moved;
-    finger.tip_frame.translation() = point(finger.tip_frame.translation());
-    if (reflection) {
-      finger.tip.x() = -finger.tip.x();
-      finger.tip_normal.x() = -finger.tip_normal.x();
-    }
+    finger.tip_frame.linear() = M * finger.tip_frame.linear() * M;
+    finger.tip_frame.translation() = M * finger.tip_frame.translation();
+    finger.tip = M * finger.tip;
+    finger.tip_normal = M * finger.tip_normal;
     finger.paper = paper_finger_of_chain(finger);
   }
   hand.palm.reset();
   return hand;
-}
-
-// The left hand: the shipped right hand mirrored in the palm's x = 0 plane (fingers along z
-// or x stay fingers; every chain turns the other way).
-HandModel mirrored(const HandModel& hand) {
-  const auto flip = [](const Eigen::Vector3d& v) { return Eigen::Vector3d(-v.x(), v.y(), v.z()); };
-  return moved_hand(hand, flip, flip, true);
 }
 
 // Every joint point and the tip frame moved by up to 1 mm and every axis turned by up to
